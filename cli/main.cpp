@@ -1,0 +1,36 @@
+// softimpact: command-line front end. Dispatch only; the work is in the libraries.
+#include <cstdio>
+
+#include <fmt/core.h>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"SoftImpact: soft-projectile impact on composite structures (explicit ALE)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "softimpact 0.1.0");
+  si::cli::add_info_command(app);
+  si::cli::add_mesh_command(app);
+  si::cli::add_run_command(app);
+  si::cli::add_calibrate_command(app);
+  si::cli::add_threshold_command(app);
+  si::cli::add_render_command(app);
+  si::cli::add_plot_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const si::InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const si::SolverError& e) {
+    fmt::print(stderr, "solver error: {}\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,4 @@
+add_subdirectory(render)
+if(SI_BUILD_GUI)
+  add_subdirectory(studio)
+endif()

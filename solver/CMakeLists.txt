@@ -1,0 +1,14 @@
+# si_solver: the physics. Never links Qt, VTK or Gmsh (STYLE 13): the link graph enforces it.
+add_library(si_solver STATIC)
+add_library(si::solver ALIAS si_solver)
+target_include_directories(si_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:include/softimpact>)
+target_link_libraries(si_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE $<BUILD_INTERFACE:si::warnings>)
+target_compile_definitions(si_solver PUBLIC SI_RESOURCE_DIR="${SI_RESOURCE_DIR}")
+
+# Each module folder adds its own sources (target_sources), so modules never edit this file.
+add_subdirectory(core)
+add_subdirectory(euler)
+add_subdirectory(shell)
+
+add_subdirectory(io)

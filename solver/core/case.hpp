@@ -1,0 +1,135 @@
+#pragma once
+// The in-memory form of a case file (docs/case-format.md). Every default lives here, once;
+// `softimpact info --defaults` prints these values. Units: SI, suffix in the name where ambiguous.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace si {
+
+enum class TargetKind { rigid_plate, plate, half_ring };
+enum class BoundaryKind { fixed, springs };
+enum class ImpactLocation { center, side };
+enum class Symmetry { none, half, quarter }; ///< half: x >= 0 kept; quarter: x >= 0 and y >= 0
+enum class EosKind { linear_polynomial, gruneisen };
+
+/// LS-DYNA *EOS_LINEAR_POLYNOMIAL: P = C0 + C1 mu + C2 mu^2 + C3 mu^3 + (C4 + C5 mu + C6 mu^2) E,
+/// mu = rho/rho0 - 1, E internal energy per unit reference volume (Pa).
+struct LinearPolynomialEos {
+  std::array<double, 7> c{0, 0, 0, 0, 0, 0, 0}; ///< C0..C6 (Pa for C0..C3, 1 for C4..C6)
+  bool tension_quadratic = false; ///< LS-DYNA: C2 mu^2 term dropped for mu < 0 unless set
+};
+
+/// LS-DYNA *EOS_GRUNEISEN (Us = C + S1 up + S2 up^2/Us + S3 up^3/Us^2).
+struct GruneisenEos {
+  double c_m_s = 1483.0;
+  double s1 = 2.0, s2 = 0.0, s3 = 0.0;
+  double gamma0 = 0.0;
+  double a = 0.0;
+};
+
+struct EosParams {
+  EosKind kind = EosKind::linear_polynomial;
+  LinearPolynomialEos polynomial;
+  GruneisenEos gruneisen;
+};
+
+/// LS-DYNA *MAT_NULL: no deviatoric stress; pressure from the EOS, clipped below at the cutoff.
+struct NullMaterial {
+  std::string name = "gelatin";
+  double density_kg_m3 = 950.0;
+  double pressure_cutoff_Pa = 0.0; ///< most negative pressure allowed (<= 0)
+  double viscosity_Pa_s = 0.0;     ///< optional dynamic viscosity
+  EosParams eos;
+};
+
+/// LS-DYNA *MAT_LAMINATED_COMPOSITE_FABRIC (MAT 58) card, SI units.
+struct Fabric58 {
+  std::string name = "triax_table1";
+  double density_kg_m3 = 1538.6;
+  double ea = 45.02e9, eb = 45.57e9, prba = 0.27;
+  double gab = 17.79e9, gbc = 4.83e9, gca = 17.65e9;
+  double e11c = 0.013, e11t = 0.017, e22c = 0.0099, e22t = 0.012, gms = 0.012;
+  double xc = 506.8e6, xt = 799.8e6, yc = 421.9e6, yt = 455.7e6, sc = 252.0e6;
+  double slimt1 = 0.1, slimc1 = 1.0, slimt2 = 0.1, slimc2 = 1.0, slims = 1.0;
+  double tau1 = 0.0, gamma1 = 0.0; ///< 0 = defaults (SC, GMS)
+  double erods = 0.0;              ///< effective erosion strain; 0 = off
+  double tsize = 0.0;              ///< erosion time step, s; 0 = off
+  int fs = -1;                     ///< failure surface: -1 faceted, 0 unidirectional, +1 smooth
+};
+
+struct RunConfig {
+  double end_time_s = 1.4e-3;
+  double output_interval_s = 5.0e-5;
+  double dt_safety = 0.67;      ///< stable step = dt_safety * min critical step
+  int threads = 0;              ///< 0 = OMP default
+  long long max_cycles = 0;     ///< 0 = unlimited
+  double dt_min_fraction = 1e-3; ///< abort when dt < this * initial dt
+};
+
+struct ProjectileConfig {
+  double length_m = 0.127;
+  double diameter_m = 0.070;
+  double density_kg_m3 = 950.0; ///< reference density rho0 of the EOS
+  double velocity_m_s = 117.0;  ///< speed along -z
+  std::string material = "gelatin_wilbeck"; ///< resources/materials/<name>.toml or a path
+  std::array<double, 2> aim_point_m{0.0, 0.0}; ///< x, y offset of the axis from the impact point
+  double standoff_m = 0.002; ///< gap between the nose and the target at t = 0
+  NullMaterial resolved;     ///< filled from the material file when the case is loaded
+};
+
+struct SpringConfig {
+  double stiffness_N_m = 5.0e6; ///< per node
+  double yield_force_N = 2.0e3; ///< per node; elastic-perfectly-plastic beyond
+  std::string directions = "inplane"; ///< "inplane" (normal to edge, in the shell plane) | "xyz"
+};
+
+struct TargetConfig {
+  TargetKind kind = TargetKind::plate;
+  // plate
+  double side_m = 0.6096;
+  int elements_per_side = 100;
+  // half-ring
+  double diameter_m = 1.1176;
+  double width_m = 0.3048; ///< axial width (not given by the paper; see docs/case-format.md)
+  int circumferential_elements = 366;
+  int axial_elements = 63;
+  ImpactLocation impact = ImpactLocation::center;
+  double side_angle_deg = 45.0; ///< side impact: angle from the crown
+  // laminate
+  double thickness_m = 0.0032;
+  int layers = 6;
+  std::vector<double> layer_angles_deg{0, 0, 0, 0, 0, 0};
+  std::string material = "triax_table1";
+  Fabric58 resolved;
+  BoundaryKind boundary = BoundaryKind::fixed;
+  SpringConfig springs;
+};
+
+struct EulerConfig {
+  double cell_size_m = 0.005;     ///< cubic cells (14 per projectile diameter by default)
+  std::array<int, 3> cells{0, 0, 0}; ///< explicit counts; 0 = sized from the case
+  double lateral_margin_m = 0.12;  ///< beyond the projectile radius, for the pancake spread
+  double front_margin_m = 0.01;    ///< behind the projectile tail
+  double back_margin_m = 0.10;     ///< below the target (gelatin that perforates)
+  Symmetry symmetry = Symmetry::quarter;
+};
+
+struct OutputConfig {
+  std::string directory;            ///< "" = runs/<case name>
+  bool frames = true;               ///< write results.pvd frames
+  bool images = false;              ///< render damage images at the end
+  std::vector<std::string> fields;  ///< empty = all
+};
+
+struct Case {
+  std::string name = "case";   ///< from the file name unless [run] name is set
+  std::string source_file;     ///< path the case was read from ("" if built in code)
+  RunConfig run;
+  ProjectileConfig projectile;
+  TargetConfig target;
+  EulerConfig euler;
+  OutputConfig output;
+};
+
+} // namespace si

@@ -1,0 +1,1 @@
+# Tests of the euler module (see si_add_test in tests/CMakeLists.txt).

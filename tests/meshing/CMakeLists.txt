@@ -1,0 +1,1 @@
+# Tests of the meshing module (see si_add_test in tests/CMakeLists.txt).
