@@ -17,6 +17,21 @@ function(si_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# si_module_tests(<module> LIBS ...): tests/<module>/unit_*.cpp, verification_*.cpp,
+# validation_*.cpp and gui_*.cpp become one executable per label, si_tests_<module>_<label>.
+# Helper sources shared by a module's tests go in tests/<module>/support_*.cpp.
+function(si_module_tests module)
+  cmake_parse_arguments(M "" "" "LIBS" ${ARGN})
+  file(GLOB support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support_*.cpp)
+  foreach(label unit verification validation gui)
+    file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}_*.cpp)
+    if(srcs)
+      si_add_test(si_tests_${module}_${label} LABEL ${label} SOURCES ${srcs} ${support}
+                  LIBS ${M_LIBS})
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(meshing)

@@ -1,1 +1,1 @@
-# Tests of the core module (see si_add_test in tests/CMakeLists.txt).
+si_module_tests(core LIBS si::solver)

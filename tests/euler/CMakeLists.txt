@@ -1,1 +1,1 @@
-# Tests of the euler module (see si_add_test in tests/CMakeLists.txt).
+si_module_tests(euler LIBS si::solver si::io si::meshing)

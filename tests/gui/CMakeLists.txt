@@ -1,1 +1,1 @@
-# Tests of the gui module (see si_add_test in tests/CMakeLists.txt).
+si_module_tests(gui LIBS si_studio Qt6::Test)

@@ -1,1 +1,1 @@
-# Tests of the io module (see si_add_test in tests/CMakeLists.txt).
+si_module_tests(io LIBS si::io)

@@ -1,1 +1,1 @@
-# Tests of the meshing module (see si_add_test in tests/CMakeLists.txt).
+si_module_tests(meshing LIBS si::meshing si::io)

@@ -1,1 +1,1 @@
-# Tests of the render module (see si_add_test in tests/CMakeLists.txt).
+si_module_tests(render LIBS si::render si::io)

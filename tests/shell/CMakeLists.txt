@@ -1,1 +1,1 @@
-# Tests of the shell module (see si_add_test in tests/CMakeLists.txt).
+si_module_tests(shell LIBS si::solver si::io si::meshing)

@@ -1,0 +1,74 @@
+#pragma once
+// si_render: off-screen VTK scenes of a result frame (damage/displacement fringes on the deformed
+// target, gelatin as the 0.5 volume-fraction surface, colour bar, title). Shared by
+// `softimpact render` and the desktop app, which draws the returned pixels in a Qt widget
+// (Debian's VTK 9.1 has no Qt6 widget; an off-screen window renders reliably under Xvfb).
+// This header includes no VTK so Qt translation units stay light.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/frame.hpp"
+
+namespace si::render {
+
+enum class View { iso, front, back, section };
+
+struct SceneOptions {
+  std::string field = "damage_mean"; ///< shell cell or point field; "" = plain surface
+  int component = -1;                ///< -1 = magnitude (vectors) or the scalar itself
+  View view = View::iso;
+  bool show_gelatin = true;
+  double gelatin_iso = 0.5; ///< volume-fraction contour level
+  bool hide_eroded = true;
+  std::string title;                            ///< e.g. "plate_154  t = 0.50 ms"
+  std::optional<std::pair<double, double>> range; ///< fixed colour range; default from data
+};
+
+/// RGBA8 pixels, top row first.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+  void save_png(const std::string& path) const; ///< throws std::runtime_error on failure
+};
+
+class OffscreenRenderer {
+public:
+  OffscreenRenderer(int width, int height);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  void set_frame(const Frame& frame, const SceneOptions& options); ///< rebuilds the scene
+  void resize(int width, int height);
+  // Camera moves for interactive hosts (trackball-like).
+  void rotate(double azimuth_deg, double elevation_deg);
+  void zoom(double factor);
+  void pan(double dx_pixels, double dy_pixels);
+  void reset_camera();
+  Image render();
+  /// Shell element under pixel (x, y) (top-left origin), if any.
+  std::optional<int> pick_element(int x, int y);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Starts a private Xvfb when DISPLAY is unset (VTK 9.1 on Debian renders through X only) and stops
+/// it when the guard is destroyed. Throws with the package to install when Xvfb is missing.
+class DisplayGuard {
+public:
+  DisplayGuard();
+  ~DisplayGuard();
+  DisplayGuard(const DisplayGuard&) = delete;
+  DisplayGuard& operator=(const DisplayGuard&) = delete;
+
+private:
+  int xvfb_pid_ = -1;
+};
+
+} // namespace si::render
