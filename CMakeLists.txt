@@ -39,6 +39,7 @@ set(SI_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
 
 add_subdirectory(solver)
 add_subdirectory(meshing)
+add_subdirectory(driver)
 add_subdirectory(gui)
 add_subdirectory(cli)
 if(SI_BUILD_TESTS)

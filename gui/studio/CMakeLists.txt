@@ -4,7 +4,7 @@ file(GLOB SI_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SI_STUDIO_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(si_studio STATIC ${SI_STUDIO_SOURCES})
 target_include_directories(si_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(si_studio PUBLIC si::render si::meshing Qt6::Widgets Qt6::OpenGLWidgets
+target_link_libraries(si_studio PUBLIC si::render si::driver Qt6::Widgets Qt6::OpenGLWidgets
                                        Qt6::Charts Qt6::Concurrent PRIVATE fmt::fmt si::warnings)
 add_executable(softimpact-studio main.cpp)
 target_link_libraries(softimpact-studio PRIVATE si_studio si::warnings)
