@@ -43,6 +43,9 @@ struct NullMaterial {
   EosParams eos;
 };
 
+/// Fabric58 point failure (erosion) criterion, docs/fabric58.md. The paper used maximum strain.
+enum class Fabric58Erosion { maximum_strain, effective_strain };
+
 /// LS-DYNA *MAT_LAMINATED_COMPOSITE_FABRIC (MAT 58) card, SI units.
 struct Fabric58 {
   std::string name = "triax_table1";
@@ -56,6 +59,10 @@ struct Fabric58 {
   double erods = 0.0;              ///< effective erosion strain; 0 = off
   double tsize = 0.0;              ///< erosion time step, s; 0 = off
   int fs = -1;                     ///< failure surface: -1 faceted, 0 unidirectional, +1 smooth
+  Fabric58Erosion erosion = Fabric58Erosion::maximum_strain; ///< which criterion uses ERODS
+  /// Maximum-strain limits (e11 tension/compression, e22 tension/compression, |g12| engineering);
+  /// 0 = ERODS. Used only by Fabric58Erosion::maximum_strain.
+  double efail11t = 0.0, efail11c = 0.0, efail22t = 0.0, efail22c = 0.0, efail12 = 0.0;
 };
 
 struct RunConfig {

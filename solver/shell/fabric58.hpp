@@ -6,14 +6,28 @@
 //    points at a time (SoA), and receives stresses; the material keeps its own history per point;
 //  - damage never decreases; a point whose erosion criterion is met gets failed[i] = 1 and returns
 //    zero stress from then on; the element erodes when all its points have failed.
+// Equations, defaults and the inconsistent-data rule: docs/fabric58.md.
+#include "core/case.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "core/case.hpp"
-
 namespace si::shell {
+
+/// Constants of one damage mode (a direction and a sign), written in terms of the normalised
+/// driver r = E |eps| / X (FS = -1; FS = +1 adds the shear term), so that
+///   1 - w = exp(-inv_me r^m)        for r <= r_m = E eps_m / X (peak X at r = r_m),
+///   1 - w = slim / r                after the peak (stress held at slim X).
+struct Fabric58Mode {
+  double e_over_x = 0; ///< E / X, 1/strain: r = e_over_x * |eps|
+  double m = 0;        ///< Weibull exponent 1 / ln(r_m)
+  double inv_me = 0;   ///< 1 / (m e)
+  double ln_rm = 0;    ///< ln(r_m) = 1 / m (the exponent argument is clamped there)
+  double rm = 0;       ///< r at the peak, E eps_m / X (> 1)
+  double slim = 0;     ///< post-peak floor factor SLIM
+};
 
 /// Constants derived once from the card (effective strains at strength, damage exponents, ...).
 struct Fabric58Model {
@@ -22,15 +36,29 @@ struct Fabric58Model {
   // Derived values; the owner of this file may add members.
   double e11t = 0, e11c = 0, e22t = 0, e22c = 0, gms = 0; ///< effective strains at strength
   double m11t = 0, m11c = 0, m22t = 0, m22c = 0, m12 = 0; ///< damage exponents
+  // Kernel constants (everything the point update needs, precomputed).
+  Fabric58Mode at, ac, bt, bc; ///< fibre (a) and matrix (b) tension / compression
+  Fabric58Mode s;              ///< shear damage law up to (gamma1, tau1), driver G |g12| / tau1
+  double nu_ab = 0, nu_ba = 0; ///< nu_ab = nu_ba EA / EB (symmetric stiffness)
+  double gamma1 = 0, tau1 = 0; ///< effective end of the shear damage curve (= GMS, SC by default)
+  double shear_slope = 0;      ///< (SC - tau1) / (GMS - gamma1); 0 when no linear part
+  double shear_floor = 0;      ///< SLIMS x SC
+  double interaction = 0;      ///< 1 for FS = +1 (quadratic fibre/matrix-shear interaction), else 0
+  double g_over_sc = 0;        ///< GAB / SC, shear term of the FS = +1 drivers
+  // Failure: a point fails when one of these is exceeded (infinity = criterion off).
+  double erode_eff = 0;                                                  ///< effective strain limit
+  double fail11t = 0, fail11c = 0, fail22t = 0, fail22c = 0, fail12 = 0; ///< maximum strains
 };
 
+/// Validates the card (throws si::InputError naming the field) and derives the kernel constants.
 Fabric58Model prepare_fabric58(const Fabric58& card);
 
 /// History of every integration point (structs of arrays). The owner may add arrays.
 struct Fabric58State {
-  std::vector<double> wa, wb, ws;        ///< damage in a, b and shear, 0..1
-  std::vector<double> eps_eff;           ///< effective strain used by the erosion criterion
-  std::vector<std::uint8_t> failed;      ///< 1 = point failed (erosion criterion met)
+  std::vector<double> wa, wb, ws;   ///< damage in a, b and shear, 0..1 (a, b: max over signs)
+  std::vector<double> eps_eff;      ///< effective strain used by the erosion criterion
+  std::vector<std::uint8_t> failed; ///< 1 = point failed (erosion criterion met)
+  std::vector<double> wa_t, wa_c, wb_t, wb_c; ///< damage per sign (tension / compression)
   void resize(std::size_t n);
 };
 
@@ -41,5 +69,10 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
 
 /// Plane-stress dilatational wave speed of the undamaged material (critical time step), m/s.
 double fabric58_wave_speed(const Fabric58Model& model);
+
+/// Damaged secant stiffness (row-major 3x3 on [e11, e22, g12]) for the active damages
+/// da = 1 - w_a, db = 1 - w_b, ds = 1 - w_s; the elastic stiffness when all are 1.
+void fabric58_secant_stiffness(const Fabric58Model& model, double da, double db, double ds,
+                               double c[9]);
 
 } // namespace si::shell
