@@ -4,14 +4,15 @@
 // `softimpact render` and the desktop app, which draws the returned pixels in a Qt widget
 // (Debian's VTK 9.1 has no Qt6 widget; an off-screen window renders reliably under Xvfb).
 // This header includes no VTK so Qt translation units stay light.
+#include "core/frame.hpp"
+
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include "core/frame.hpp"
 
 namespace si::render {
 
@@ -24,8 +25,9 @@ struct SceneOptions {
   bool show_gelatin = true;
   double gelatin_iso = 0.5; ///< volume-fraction contour level
   bool hide_eroded = true;
-  std::string title;                            ///< e.g. "plate_154  t = 0.50 ms"
+  std::string title;                              ///< e.g. "plate_154  t = 0.50 ms"
   std::optional<std::pair<double, double>> range; ///< fixed colour range; default from data
+  double gelatin_opacity = 0.6; ///< < 1 lets the damage show through the projectile
 };
 
 /// RGBA8 pixels, top row first.
@@ -52,6 +54,8 @@ public:
   Image render();
   /// Shell element under pixel (x, y) (top-left origin), if any.
   std::optional<int> pick_element(int x, int y);
+  /// Pixel box of the colour bar (with its labels): x0, y0, x1, y1, top-left origin.
+  std::array<int, 4> colour_bar_box() const;
 
 private:
   struct Impl;

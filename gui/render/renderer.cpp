@@ -1,0 +1,472 @@
+#include "render/renderer.hpp"
+
+#include "io/file_util.hpp"
+#include "io/vtk_frame.hpp"
+#include "render/colour_maps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+#include <stdexcept>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkCellDataToPointData.h>
+#include <vtkCellPicker.h>
+#include <vtkClipPolyData.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkCutter.h>
+#include <vtkDoubleArray.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPlane.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+namespace si::render {
+namespace {
+
+const FieldArray* find_field(const std::vector<FieldArray>& fields, const std::string& name) {
+  for (const auto& f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+/// Value range of a field (magnitude for component < 0 and vectors).
+std::pair<double, double> field_range(const FieldArray& f, int component) {
+  double lo = INFINITY, hi = -INFINITY;
+  const std::size_t n = f.values.size() / static_cast<std::size_t>(f.components);
+  for (std::size_t i = 0; i < n; ++i) {
+    double v = 0;
+    if (f.components == 1)
+      v = f.values[i];
+    else if (component >= 0)
+      v = f.values[i * f.components + component];
+    else {
+      for (int c = 0; c < f.components; ++c)
+        v += f.values[i * f.components + c] * f.values[i * f.components + c];
+      v = std::sqrt(v);
+    }
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(lo <= hi)) return {0.0, 1.0};
+  return {lo, hi};
+}
+
+/// The gelatin volume fraction: vf_gelatin, else the first vf_* that is not void.
+const FieldArray* gelatin_field(const GridFrame& g) {
+  if (const auto* f = find_field(g.cell_fields, "vf_gelatin")) return f;
+  for (const auto& f : g.cell_fields)
+    if (f.name.starts_with("vf_") && f.name != "vf_void" && f.components == 1) return &f;
+  return nullptr;
+}
+
+} // namespace
+
+void Image::save_png(const std::string& path) const {
+  if (width <= 0 || height <= 0 || rgba.size() != static_cast<std::size_t>(width) * height * 4)
+    throw std::runtime_error("save_png " + path + ": empty or inconsistent image");
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(width, height, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  auto* dst = static_cast<std::uint8_t*>(img->GetScalarPointer());
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y) // VTK images are bottom row first
+    std::copy_n(rgba.data() + static_cast<std::size_t>(height - 1 - y) * row, row,
+                dst + static_cast<std::size_t>(y) * row);
+  vtkNew<vtkPNGWriter> w;
+  w->SetInputData(img);
+  w->WriteToMemoryOn();
+  w->Write();
+  vtkUnsignedCharArray* bytes = w->GetResult();
+  if (!bytes || bytes->GetNumberOfTuples() == 0)
+    throw std::runtime_error("save_png " + path + ": PNG encoding failed");
+  // Atomic and with the errno in the message, like every other result file.
+  io::write_file_atomic(path,
+                        std::string_view(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                         static_cast<std::size_t>(bytes->GetNumberOfTuples())));
+}
+
+struct OffscreenRenderer::Impl {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkActor> shell_actor;
+  vtkNew<vtkPolyDataMapper> shell_mapper;
+  vtkNew<vtkActor> gel_actor;
+  vtkNew<vtkPolyDataMapper> gel_mapper;
+  vtkNew<vtkActor> slice_actor; ///< section view: the gelatin region on the cut plane, filled
+  vtkNew<vtkPolyDataMapper> slice_mapper;
+  vtkNew<vtkScalarBarActor> bar;
+  vtkNew<vtkTextActor> title;
+  vtkNew<vtkColorTransferFunction> lut;
+  vtkNew<vtkCellPicker> picker;
+  vtkNew<vtkPlane> section_plane;
+  vtkSmartPointer<vtkPolyData> shell_pd;
+  View view = View::iso;
+  bool rendered = false;
+  int width = 0, height = 0;
+
+  Impl(int w, int h) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->AddRenderer(renderer);
+    renderer->GradientBackgroundOn();
+    renderer->SetBackground(0.98, 0.98, 0.99);  // bottom
+    renderer->SetBackground2(0.80, 0.83, 0.89); // top
+    renderer->UseFXAAOn();
+
+    shell_actor->SetMapper(shell_mapper);
+    // Ambient + diffuse = 1 with no specular: a face seen head-on shows the map's exact colour.
+    shell_actor->GetProperty()->SetAmbient(0.25);
+    shell_actor->GetProperty()->SetDiffuse(0.75);
+    shell_actor->GetProperty()->SetSpecular(0.0);
+    shell_actor->GetProperty()->SetColor(0.75, 0.75, 0.78);
+    shell_actor->VisibilityOff();
+    renderer->AddActor(shell_actor);
+
+    gel_actor->SetMapper(gel_mapper);
+    gel_mapper->ScalarVisibilityOff();
+    gel_actor->GetProperty()->SetColor(gelatin_colour[0], gelatin_colour[1], gelatin_colour[2]);
+    gel_actor->GetProperty()->SetAmbient(0.25);
+    gel_actor->GetProperty()->SetDiffuse(0.75);
+    gel_actor->VisibilityOff();
+    renderer->AddActor(gel_actor);
+
+    slice_actor->SetMapper(slice_mapper);
+    slice_mapper->ScalarVisibilityOff();
+    slice_actor->GetProperty()->SetColor(0.8 * gelatin_colour[0], 0.8 * gelatin_colour[1],
+                                         0.8 * gelatin_colour[2]);
+    slice_actor->GetProperty()->LightingOff();
+    slice_actor->VisibilityOff();
+    renderer->AddActor(slice_actor);
+
+    bar->SetLookupTable(lut);
+    bar->SetNumberOfLabels(5);
+    bar->SetLabelFormat("%-#6.3g");
+    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    bar->GetPositionCoordinate()->SetValue(bar_x0, bar_y0);
+    bar->SetWidth(bar_x1 - bar_x0);
+    bar->SetHeight(bar_y1 - bar_y0);
+    bar->SetBarRatio(0.3);
+    bar->UnconstrainedFontSizeOn();
+    for (auto* tp : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+      tp->SetColor(0.1, 0.1, 0.12);
+      tp->ShadowOff();
+      tp->ItalicOff();
+      tp->BoldOff();
+    }
+    bar->VisibilityOff();
+    renderer->AddActor2D(bar);
+
+    title->GetTextProperty()->SetColor(0.1, 0.1, 0.12);
+    title->GetTextProperty()->SetJustificationToLeft();
+    title->GetTextProperty()->SetVerticalJustificationToTop();
+    title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    title->GetPositionCoordinate()->SetValue(0.02, 0.97);
+    renderer->AddActor2D(title);
+
+    picker->SetTolerance(0.0005);
+    picker->PickFromListOn();
+    picker->AddPickList(shell_actor);
+    set_size(w, h);
+  }
+
+  static constexpr double bar_x0 = 0.83, bar_x1 = 0.97, bar_y0 = 0.10, bar_y1 = 0.85;
+
+  void set_size(int w, int h) {
+    if (w < 16 || h < 16) throw std::invalid_argument("renderer: image size below 16 x 16");
+    width = w;
+    height = h;
+    rendered = false;
+    window->SetSize(w, h);
+    const int font = std::max(10, h / 45);
+    title->GetTextProperty()->SetFontSize(font + 2);
+    bar->GetTitleTextProperty()->SetFontSize(font);
+    bar->GetLabelTextProperty()->SetFontSize(font);
+  }
+
+  void configure_colours(const FieldArray& f, const SceneOptions& o) {
+    const ColourMapKind kind = colour_map_for(f.name);
+    const int comp = f.components == 1 ? -1 : o.component;
+    auto [lo, hi] = field_range(f, comp);
+    if (f.name.starts_with("damage")) {
+      lo = 0.0; // damage is bounded: a fixed scale makes frames comparable
+      hi = 1.0;
+    } else if (kind == ColourMapKind::diverging && (comp >= 0 || f.components == 1)) {
+      const double m = std::max(std::abs(lo), std::abs(hi));
+      lo = -m;
+      hi = m;
+    }
+    if (o.range) std::tie(lo, hi) = *o.range;
+    if (!(hi > lo)) hi = lo + (lo == 0.0 ? 1.0 : std::abs(lo) * 1e-6);
+    lut->RemoveAllPoints();
+    lut->SetColorSpaceToRGB();
+    constexpr int n = 32;
+    for (int i = 0; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      const auto c = kind == ColourMapKind::diverging ? diverging_colour(t) : sequential_colour(t);
+      lut->AddRGBPoint(lo + t * (hi - lo), c[0], c[1], c[2]);
+    }
+    lut->ClampingOn();
+    if (f.components > 1) {
+      if (comp >= 0) {
+        lut->SetVectorModeToComponent();
+        lut->SetVectorComponent(comp);
+      } else
+        lut->SetVectorModeToMagnitude();
+    }
+    std::string label = f.name;
+    if (f.components > 1) label += comp >= 0 ? fmt::format(" [{}]", comp) : std::string(" |mag|");
+    label += fmt::format(" [{}]", f.unit.empty() ? "1" : f.unit);
+    bar->SetTitle(label.c_str());
+    bar->VisibilityOn();
+  }
+
+  void build_shell(const ShellFrame& s, const SceneOptions& o) {
+    shell_pd = io::shell_to_polydata(s, o.hide_eroded);
+    shell_mapper->SetInputData(shell_pd);
+    shell_mapper->ScalarVisibilityOff();
+    bar->VisibilityOff();
+    const FieldArray* cf = o.field.empty() ? nullptr : find_field(s.cell_fields, o.field);
+    const FieldArray* pf = o.field.empty() ? nullptr : find_field(s.point_fields, o.field);
+    if (!o.field.empty() && !cf && !pf) {
+      std::string names;
+      for (const auto* list : {&s.cell_fields, &s.point_fields})
+        for (const auto& f : *list) names += (names.empty() ? "" : ", ") + f.name;
+      throw std::invalid_argument(fmt::format("field '{}' is not in the frame (available: {})",
+                                              o.field, names.empty() ? "none" : names));
+    }
+    if (const FieldArray* f = cf ? cf : pf) {
+      configure_colours(*f, o);
+      shell_mapper->SetLookupTable(lut);
+      shell_mapper->UseLookupTableScalarRangeOn();
+      shell_mapper->ScalarVisibilityOn();
+      if (cf)
+        shell_mapper->SetScalarModeToUseCellFieldData();
+      else
+        shell_mapper->SetScalarModeToUsePointFieldData();
+      shell_mapper->SelectColorArray(f->name.c_str());
+      shell_mapper->InterpolateScalarsBeforeMappingOn();
+    }
+    shell_actor->VisibilityOn();
+  }
+
+  void build_gelatin(const GridFrame& g, const SceneOptions& o) {
+    const FieldArray* vf = gelatin_field(g);
+    if (!vf) return;
+    // Only the volume fraction goes through the pipeline: a 10^6-cell frame has many arrays.
+    GridFrame only;
+    only.cells = g.cells;
+    only.origin = g.origin;
+    only.spacing = g.spacing;
+    only.cell_fields.push_back(*vf);
+    auto image = io::grid_to_vtk(only);
+    vtkNew<vtkCellDataToPointData> c2p;
+    c2p->SetInputData(image);
+    vtkNew<vtkFlyingEdges3D> contour;
+    contour->SetInputConnection(c2p->GetOutputPort());
+    contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                    vf->name.c_str());
+    contour->SetValue(0, o.gelatin_iso);
+    contour->ComputeNormalsOn();
+    contour->Update();
+    vtkNew<vtkPolyData> surface;
+    surface->ShallowCopy(contour->GetOutput());
+    gel_mapper->SetInputData(surface);
+    gel_actor->GetProperty()->SetOpacity(o.gelatin_opacity);
+    gel_actor->SetVisibility(surface->GetNumberOfCells() > 0);
+    if (o.view != View::section) return;
+    // The cut face: slice the interpolated volume fraction and keep where it exceeds the level.
+    vtkNew<vtkCutter> cut;
+    cut->SetInputConnection(c2p->GetOutputPort());
+    cut->SetCutFunction(section_plane);
+    cut->Update();
+    vtkPolyData* slice = cut->GetOutput();
+    slice->GetPointData()->SetActiveScalars(vf->name.c_str());
+    vtkNew<vtkClipPolyData> inside;
+    inside->SetInputData(slice);
+    inside->SetValue(o.gelatin_iso);
+    inside->Update();
+    vtkNew<vtkPolyData> face;
+    face->ShallowCopy(inside->GetOutput());
+    slice_mapper->SetInputData(face);
+    slice_actor->SetVisibility(face->GetNumberOfCells() > 0);
+  }
+
+  void apply_view() {
+    double b[6];
+    renderer->ComputeVisiblePropBounds(b);
+    if (!(b[1] >= b[0])) {
+      renderer->ResetCamera();
+      return;
+    }
+    const double c[3] = {0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])};
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetFocalPoint(c);
+    // The projectile comes down -z onto the target at the origin (core/mesh.hpp conventions).
+    double dir[3] = {0.55, -1.0, 0.85};
+    double up[3] = {0, 0, 1};
+    switch (view) {
+    case View::iso:
+      break;
+    case View::front:
+      dir[0] = 0, dir[1] = 0, dir[2] = 1, up[0] = 0, up[1] = 1, up[2] = 0;
+      break;
+    case View::back:
+      dir[0] = 0, dir[1] = 0, dir[2] = -1, up[0] = 0, up[1] = 1, up[2] = 0;
+      break;
+    case View::section:
+      dir[0] = 0, dir[1] = -1, dir[2] = 0;
+      break;
+    }
+    cam->SetPosition(c[0] + dir[0], c[1] + dir[1], c[2] + dir[2]);
+    cam->SetViewUp(up);
+    cam->ParallelProjectionOff();
+    renderer->ResetCamera(b);
+    cam->Zoom(view == View::iso ? 1.15 : 1.3);
+    renderer->ResetCameraClippingRange();
+  }
+
+  void set_section(const Frame& f, bool on) {
+    shell_mapper->RemoveAllClippingPlanes();
+    gel_mapper->RemoveAllClippingPlanes();
+    if (!on) return;
+    // Cut through the impact axis (y = 0) when the model spans it, else through the middle;
+    // the half y >= cut stays and the camera looks at the cut face from -y.
+    double lo = INFINITY, hi = -INFINITY;
+    if (f.shell)
+      for (double y : f.shell->y) lo = std::min(lo, y), hi = std::max(hi, y);
+    if (f.grid) {
+      lo = std::min(lo, f.grid->origin[1]);
+      hi = std::max(hi, f.grid->origin[1] + f.grid->cells[1] * f.grid->spacing[1]);
+    }
+    double y0 = 0.0;
+    if (lo <= hi && !(lo <= 0.0 && 0.0 <= hi)) y0 = 0.5 * (lo + hi);
+    section_plane->SetOrigin(0, y0, 0);
+    section_plane->SetNormal(0, 1, 0);
+    shell_mapper->AddClippingPlane(section_plane);
+    gel_mapper->AddClippingPlane(section_plane);
+  }
+};
+
+OffscreenRenderer::OffscreenRenderer(int width, int height)
+    : impl_(std::make_unique<Impl>(width, height)) {}
+OffscreenRenderer::~OffscreenRenderer() = default;
+
+void OffscreenRenderer::set_frame(const Frame& frame, const SceneOptions& options) {
+  Impl& m = *impl_;
+  m.shell_actor->VisibilityOff();
+  m.gel_actor->VisibilityOff();
+  m.bar->VisibilityOff();
+  m.slice_actor->VisibilityOff();
+  m.shell_pd = nullptr;
+  m.set_section(frame, options.view == View::section);
+  if (frame.shell) m.build_shell(*frame.shell, options);
+  if (frame.grid && options.show_gelatin) m.build_gelatin(*frame.grid, options);
+  m.title->SetInput(options.title.c_str());
+  m.view = options.view;
+  m.apply_view();
+}
+
+void OffscreenRenderer::resize(int width, int height) {
+  impl_->set_size(width, height);
+}
+
+void OffscreenRenderer::rotate(double azimuth_deg, double elevation_deg) {
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  cam->Azimuth(azimuth_deg);
+  cam->Elevation(elevation_deg);
+  cam->OrthogonalizeViewUp();
+  impl_->renderer->ResetCameraClippingRange();
+}
+
+void OffscreenRenderer::zoom(double factor) {
+  if (factor > 0) impl_->renderer->GetActiveCamera()->Zoom(factor);
+  impl_->renderer->ResetCameraClippingRange();
+}
+
+void OffscreenRenderer::pan(double dx_pixels, double dy_pixels) {
+  // Move camera and focal point in the view plane so the scene follows the pointer.
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  double fp[3], pos[3], up[3], dop[3];
+  cam->GetFocalPoint(fp);
+  cam->GetPosition(pos);
+  cam->GetViewUp(up);
+  cam->GetDirectionOfProjection(dop);
+  const double right[3] = {dop[1] * up[2] - dop[2] * up[1], dop[2] * up[0] - dop[0] * up[2],
+                           dop[0] * up[1] - dop[1] * up[0]};
+  const double dist = cam->GetDistance();
+  const double world_per_pixel =
+      2.0 * dist * std::tan(0.5 * cam->GetViewAngle() * M_PI / 180.0) / impl_->height;
+  for (int k = 0; k < 3; ++k) {
+    const double d = world_per_pixel * (-dx_pixels * right[k] + dy_pixels * up[k]);
+    fp[k] += d;
+    pos[k] += d;
+  }
+  cam->SetFocalPoint(fp);
+  cam->SetPosition(pos);
+  impl_->renderer->ResetCameraClippingRange();
+}
+
+void OffscreenRenderer::reset_camera() {
+  impl_->apply_view();
+}
+
+Image OffscreenRenderer::render() {
+  Impl& m = *impl_;
+  m.window->Render();
+  m.rendered = true;
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(m.window);
+  grab->SetInputBufferTypeToRGBA();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkImageData* img = grab->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  Image out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgba.resize(static_cast<std::size_t>(out.width) * out.height * 4);
+  const auto* src = static_cast<const std::uint8_t*>(img->GetScalarPointer());
+  const std::size_t row = static_cast<std::size_t>(out.width) * 4;
+  for (int y = 0; y < out.height; ++y)
+    std::copy_n(src + static_cast<std::size_t>(out.height - 1 - y) * row, row,
+                out.rgba.data() + static_cast<std::size_t>(y) * row);
+  return out;
+}
+
+std::optional<int> OffscreenRenderer::pick_element(int x, int y) {
+  Impl& m = *impl_;
+  if (!m.shell_pd || !m.shell_actor->GetVisibility()) return std::nullopt;
+  if (!m.rendered) m.window->Render(); // the picker needs the camera's aspect from a render
+  if (!m.picker->Pick(x, m.height - 1 - y, 0, m.renderer)) return std::nullopt;
+  if (m.picker->GetActor() != m.shell_actor.Get() || m.picker->GetCellId() < 0) return std::nullopt;
+  auto* ids = vtkIdTypeArray::SafeDownCast(m.shell_pd->GetCellData()->GetArray("element_id"));
+  if (!ids || m.picker->GetCellId() >= ids->GetNumberOfTuples()) return std::nullopt;
+  return static_cast<int>(ids->GetValue(m.picker->GetCellId()));
+}
+
+std::array<int, 4> OffscreenRenderer::colour_bar_box() const {
+  const Impl& m = *impl_;
+  return {
+      static_cast<int>(Impl::bar_x0 * m.width), static_cast<int>((1.0 - Impl::bar_y1) * m.height),
+      static_cast<int>(Impl::bar_x1 * m.width), static_cast<int>((1.0 - Impl::bar_y0) * m.height)};
+}
+
+} // namespace si::render

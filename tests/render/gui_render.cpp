@@ -1,0 +1,208 @@
+// Rendered pixels checked against the colour maps (no golden files): the image is not blank, the
+// colour bar shows the map, damaged elements carry the damage colours, eroded elements are hidden,
+// and the gelatin surface appears exactly when a grid is given.
+#include "render/colour_maps.hpp"
+#include "render/renderer.hpp"
+#include "synthetic_frames.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <gtest/gtest.h>
+
+using namespace si;
+using namespace si::render;
+
+namespace {
+
+constexpr int W = 640, H = 480;
+
+std::array<int, 3> px(const Image& im, int x, int y) {
+  const std::size_t o = (static_cast<std::size_t>(y) * im.width + x) * 4;
+  return {im.rgba[o], im.rgba[o + 1], im.rgba[o + 2]};
+}
+
+int dist(const std::array<int, 3>& a, const std::array<double, 3>& c) {
+  int d = 0;
+  for (int k = 0; k < 3; ++k)
+    d = std::max(d, std::abs(a[k] - static_cast<int>(std::lround(255.0 * c[k]))));
+  return d;
+}
+
+/// Pixels within `tol` (per channel, 0..255) of colour `c`, inside box [x0,x1) x [y0,y1).
+int count_near(const Image& im, const std::array<double, 3>& c, int tol, int x0 = 0, int y0 = 0,
+               int x1 = -1, int y1 = -1) {
+  if (x1 < 0) x1 = im.width;
+  if (y1 < 0) y1 = im.height;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) n += dist(px(im, x, y), c) <= tol;
+  return n;
+}
+
+int count_different(const Image& a, const Image& b) {
+  int n = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+    n += std::abs(a.rgba[i] - b.rgba[i]) + std::abs(a.rgba[i + 1] - b.rgba[i + 1]) +
+             std::abs(a.rgba[i + 2] - b.rgba[i + 2]) >
+         12;
+  return n;
+}
+
+class Render : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() { guard_ = new DisplayGuard(); }
+  static void TearDownTestSuite() {
+    delete guard_;
+    guard_ = nullptr;
+  }
+  Image background() {
+    OffscreenRenderer r(W, H);
+    r.set_frame(Frame{}, SceneOptions{});
+    return r.render();
+  }
+  static DisplayGuard* guard_;
+};
+DisplayGuard* Render::guard_ = nullptr;
+
+void save_for_inspection(const Image& im, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(SI_BINARY_DIR) / "test_output" / "render";
+  std::filesystem::create_directories(dir);
+  im.save_png((dir / name).string());
+}
+
+} // namespace
+
+TEST_F(Render, DamageFringeColoursBarAndErodedHole) {
+  Frame f = test::synthetic_frame(2.5e-4, false);
+  OffscreenRenderer r(W, H);
+  SceneOptions o;
+  o.field = "damage_mean";
+  o.view = View::back;
+  o.title = "synthetic  t = 0.25 ms";
+  r.set_frame(f, o);
+  const Image im = r.render();
+  save_for_inspection(im, "damage_back.png");
+  ASSERT_EQ(im.width, W);
+  ASSERT_EQ(im.height, H);
+  const Image bg = background();
+
+  // Not blank: the plate covers a good part of the view.
+  EXPECT_GT(count_different(im, bg), W * H / 10);
+
+  // The colour bar region shows both ends of the sequential map.
+  const auto box = r.colour_bar_box();
+  EXPECT_GT(count_near(im, sequential_colour(0.02), 6, box[0], box[1], box[2], box[3]), 20);
+  EXPECT_GT(count_near(im, sequential_colour(0.98), 6, box[0], box[1], box[2], box[3]), 20);
+
+  // Every element found under a pixel is drawn in the colour of its damage. The plate faces the
+  // camera, so lighting changes the colour only slightly (the dent tilts normals a few degrees).
+  const auto& damage = f.shell->cell_fields[0].values;
+  int checked = 0, matched = 0, high = 0;
+  for (int y = 40; y < H - 40; y += 9)
+    for (int x = 40; x < box[0] - 10; x += 9) {
+      const auto e = r.pick_element(x, y);
+      if (!e) continue;
+      ASSERT_EQ(f.shell->eroded[*e], 0) << "an eroded element was picked";
+      ++checked;
+      high += damage[*e] > 0.5;
+      matched += dist(px(im, x, y), sequential_colour(damage[*e])) <= 14;
+    }
+  EXPECT_GT(checked, 200);
+  EXPECT_GT(high, 10);
+  EXPECT_GE(matched, checked * 9 / 10) << matched << " of " << checked;
+
+  // The eroded hole at the centre shows the background, and nothing is picked there.
+  int hole_bg = 0;
+  for (int dy = -3; dy <= 3; ++dy)
+    for (int dx = -3; dx <= 3; ++dx) {
+      const int x = W / 2 + dx, y = H / 2 + dy;
+      hole_bg += dist(px(im, x, y), {px(bg, x, y)[0] / 255.0, px(bg, x, y)[1] / 255.0,
+                                     px(bg, x, y)[2] / 255.0}) <= 4;
+    }
+  EXPECT_EQ(hole_bg, 49);
+  EXPECT_FALSE(r.pick_element(W / 2, H / 2).has_value());
+
+  // Showing eroded elements fills the hole with high-damage colours.
+  o.hide_eroded = false;
+  r.set_frame(f, o);
+  const Image filled = r.render();
+  EXPECT_LE(dist(px(filled, W / 2, H / 2), sequential_colour(1.0)), 20);
+  EXPECT_TRUE(r.pick_element(W / 2, H / 2).has_value());
+}
+
+TEST_F(Render, GelatinSurfaceOnlyWithGrid) {
+  SceneOptions o;
+  o.field = "damage_mean";
+  o.view = View::front; // from the projectile side: the gelatin cylinder is in front of the plate
+  o.gelatin_opacity = 1.0;
+  OffscreenRenderer r(W, H);
+  r.set_frame(test::synthetic_frame(2.5e-4, true), o);
+  const Image with = r.render();
+  save_for_inspection(with, "gelatin_front.png");
+  r.set_frame(test::synthetic_frame(2.5e-4, false), o);
+  const Image without = r.render();
+  const int pink_with = count_near(with, gelatin_colour, 14);
+  const int pink_without = count_near(without, gelatin_colour, 14);
+  EXPECT_GT(pink_with, 800); // a disc about 45 px across
+  EXPECT_EQ(pink_without, 0);
+  // The disc of the cylinder (radius 35 mm) sits at the centre of the view.
+  EXPECT_LE(dist(px(with, W / 2, H / 2), gelatin_colour), 14);
+}
+
+TEST_F(Render, SectionAndIsoViewsDrawBothParts) {
+  OffscreenRenderer r(W, H);
+  const Image bg = background();
+  for (View v : {View::iso, View::section}) {
+    SceneOptions o;
+    o.view = v;
+    o.gelatin_opacity = 1.0;
+    r.set_frame(test::synthetic_frame(), o);
+    const Image im = r.render();
+    save_for_inspection(im, v == View::iso ? "iso.png" : "section.png");
+    EXPECT_GT(count_different(im, bg), W * H / 50);
+    // Lit from other angles, so count pixels of the gelatin hue rather than the exact colour.
+    int pinkish = 0;
+    for (std::size_t i = 0; i < im.rgba.size(); i += 4)
+      pinkish += im.rgba[i] > im.rgba[i + 1] + 40 && im.rgba[i + 2] > im.rgba[i + 1] + 20;
+    EXPECT_GT(pinkish, 500);
+  }
+}
+
+TEST_F(Render, DisplacementUsesDivergingMapAndCameraMovesChangeImage) {
+  OffscreenRenderer r(W, H);
+  SceneOptions o;
+  o.field = "displacement";
+  o.component = 2;
+  o.view = View::back;
+  r.set_frame(test::synthetic_frame(2.5e-4, false), o);
+  const Image a = r.render();
+  const auto box = r.colour_bar_box();
+  EXPECT_GT(count_near(a, diverging_colour(0.02), 6, box[0], box[1], box[2], box[3]), 20);
+  EXPECT_GT(count_near(a, diverging_colour(0.98), 6, box[0], box[1], box[2], box[3]), 20);
+  r.rotate(30, 10);
+  r.zoom(1.5);
+  r.pan(20, 10);
+  const Image b = r.render();
+  EXPECT_GT(count_different(a, b), W * H / 20);
+  r.reset_camera();
+  const Image c = r.render();
+  EXPECT_LT(count_different(a, c), W * H / 200);
+  r.resize(320, 200);
+  const Image d = r.render();
+  EXPECT_EQ(d.width, 320);
+  EXPECT_EQ(d.height, 200);
+}
+
+TEST_F(Render, UnknownFieldNamesTheAvailableOnes) {
+  OffscreenRenderer r(W, H);
+  SceneOptions o;
+  o.field = "no_such_field";
+  try {
+    r.set_frame(test::synthetic_frame(), o);
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("damage_mean"), std::string::npos) << e.what();
+  }
+}
