@@ -21,10 +21,11 @@ private:
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
     std::string s = file.empty() ? std::string("<input>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!key.empty()) s += "'" + key + "': ";
-    return s + message;
+    // append, not operator+(const char*, string&&): GCC 12 warns -Wrestrict (false) at -O2.
+    if (line > 0) s.append(":").append(std::to_string(line));
+    s.append(": ");
+    if (!key.empty()) s.append("'").append(key).append("': ");
+    return s.append(message);
   }
   std::string file_;
   int line_;
