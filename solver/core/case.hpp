@@ -18,6 +18,7 @@ enum class EosKind { linear_polynomial, gruneisen };
 struct LinearPolynomialEos {
   std::array<double, 7> c{0, 0, 0, 0, 0, 0, 0}; ///< C0..C6 (Pa for C0..C3, 1 for C4..C6)
   bool tension_quadratic = false; ///< LS-DYNA: C2 mu^2 term dropped for mu < 0 unless set
+  bool operator==(const LinearPolynomialEos&) const = default;
 };
 
 /// LS-DYNA *EOS_GRUNEISEN (Us = C + S1 up + S2 up^2/Us + S3 up^3/Us^2).
@@ -26,12 +27,14 @@ struct GruneisenEos {
   double s1 = 2.0, s2 = 0.0, s3 = 0.0;
   double gamma0 = 0.0;
   double a = 0.0;
+  bool operator==(const GruneisenEos&) const = default;
 };
 
 struct EosParams {
   EosKind kind = EosKind::linear_polynomial;
   LinearPolynomialEos polynomial;
   GruneisenEos gruneisen;
+  bool operator==(const EosParams&) const = default;
 };
 
 /// LS-DYNA *MAT_NULL: no deviatoric stress; pressure from the EOS, clipped below at the cutoff.
@@ -41,6 +44,7 @@ struct NullMaterial {
   double pressure_cutoff_Pa = 0.0; ///< most negative pressure allowed (<= 0)
   double viscosity_Pa_s = 0.0;     ///< optional dynamic viscosity
   EosParams eos;
+  bool operator==(const NullMaterial&) const = default;
 };
 
 /// Fabric58 point failure (erosion) criterion, docs/fabric58.md. The paper used maximum strain.
@@ -63,6 +67,7 @@ struct Fabric58 {
   /// Maximum-strain limits (e11 tension/compression, e22 tension/compression, |g12| engineering);
   /// 0 = ERODS. Used only by Fabric58Erosion::maximum_strain.
   double efail11t = 0.0, efail11c = 0.0, efail22t = 0.0, efail22c = 0.0, efail12 = 0.0;
+  bool operator==(const Fabric58&) const = default;
 };
 
 struct RunConfig {
@@ -72,6 +77,7 @@ struct RunConfig {
   int threads = 0;              ///< 0 = OMP default
   long long max_cycles = 0;     ///< 0 = unlimited
   double dt_min_fraction = 1e-3; ///< abort when dt < this * initial dt
+  bool operator==(const RunConfig&) const = default;
 };
 
 struct ProjectileConfig {
@@ -83,12 +89,14 @@ struct ProjectileConfig {
   std::array<double, 2> aim_point_m{0.0, 0.0}; ///< x, y offset of the axis from the impact point
   double standoff_m = 0.002; ///< gap between the nose and the target at t = 0
   NullMaterial resolved;     ///< filled from the material file when the case is loaded
+  bool operator==(const ProjectileConfig&) const = default;
 };
 
 struct SpringConfig {
   double stiffness_N_m = 5.0e6; ///< per node
   double yield_force_N = 2.0e3; ///< per node; elastic-perfectly-plastic beyond
   std::string directions = "inplane"; ///< "inplane" (normal to edge, in the shell plane) | "xyz"
+  bool operator==(const SpringConfig&) const = default;
 };
 
 struct TargetConfig {
@@ -111,6 +119,7 @@ struct TargetConfig {
   Fabric58 resolved;
   BoundaryKind boundary = BoundaryKind::fixed;
   SpringConfig springs;
+  bool operator==(const TargetConfig&) const = default;
 };
 
 struct EulerConfig {
@@ -120,6 +129,7 @@ struct EulerConfig {
   double front_margin_m = 0.01;    ///< behind the projectile tail
   double back_margin_m = 0.10;     ///< below the target (gelatin that perforates)
   Symmetry symmetry = Symmetry::quarter;
+  bool operator==(const EulerConfig&) const = default;
 };
 
 struct OutputConfig {
@@ -127,6 +137,7 @@ struct OutputConfig {
   bool frames = true;               ///< write results.pvd frames
   bool images = false;              ///< render damage images at the end
   std::vector<std::string> fields;  ///< empty = all
+  bool operator==(const OutputConfig&) const = default;
 };
 
 struct Case {
@@ -137,6 +148,7 @@ struct Case {
   TargetConfig target;
   EulerConfig euler;
   OutputConfig output;
+  bool operator==(const Case&) const = default;
 };
 
 } // namespace si

@@ -1,2 +1,0 @@
-// si_io translation units are added by the io modules (case files, writers).
-namespace si::io {}
