@@ -44,7 +44,7 @@ std::string pvd_text(const std::vector<PvdEntry>& entries) {
                   "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                   "  <Collection>\n";
   for (const auto& e : entries)
-    s += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"{}\" name=\"{}\" "
+    s += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"{}\" name=\"{}\" "
                      "file=\"{}\"/>\n",
                      e.time_s, e.part, e.name, e.file);
   s += "  </Collection>\n</VTKFile>\n";
@@ -99,8 +99,8 @@ FrameWriteStats ResultWriter::write_frame(const Frame& frame) {
     stats.grid_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     added.push_back({frame.time, 1, "euler", file});
   }
-  // The collection is rewritten only after the frame's files are complete, so it never lists a
-  // partial frame.
+  // Times are written in the shortest form that reads back exactly. The collection is rewritten
+  // only after the frame's files are complete, so it never lists a partial frame.
   auto entries = entries_;
   entries.insert(entries.end(), added.begin(), added.end());
   write_file_atomic(pvd_path(), pvd_text(entries));
