@@ -1,0 +1,1238 @@
+#include "euler/euler_solver.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace si::euler {
+namespace {
+
+constexpr double kPure = 1e-9; // fraction below which a material counts as absent in a cell
+
+inline double van_leer(double a, double b) {
+  const double ab = a * b;
+  return ab > 0.0 ? 2.0 * ab / (a + b) : 0.0;
+}
+
+// Hourglass base vectors of the 8-node hex (local node a = ax + 2 ay + 4 az): xi*eta, eta*zeta,
+// zeta*xi, xi*eta*zeta. They are orthogonal to constant and linear fields on a box cell.
+constexpr double kGamma[4][8] = {
+    {1, -1, -1, 1, 1, -1, -1, 1},
+    {1, 1, -1, -1, -1, -1, 1, 1},
+    {1, -1, 1, -1, -1, 1, -1, 1},
+    {-1, 1, 1, -1, 1, -1, -1, 1},
+};
+
+} // namespace
+
+EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materials,
+                         std::array<FaceBc, 6> bc, SolverOptions options)
+    : grid_(grid), mat_(std::move(materials)), bc_(bc), opt_(options) {
+  nm_ = static_cast<int>(mat_.size());
+  if (nm_ < 1) throw std::invalid_argument("EulerSolver: no material");
+  for (int d = 0; d < 3; ++d)
+    if (grid_.cells[d] < 1 || !(grid_.spacing[d] > 0))
+      throw std::invalid_argument("EulerSolver: empty grid");
+  filler_ = nm_ - 1;
+  for (int m = 0; m < nm_; ++m) {
+    if (mat_[m].kind == MaterialKind::empty)
+      filler_ = m;
+    else
+      massive_.push_back(m);
+  }
+  nc_ = grid_.num_cells();
+  const auto nx = static_cast<std::size_t>(grid_.cells[0]);
+  const auto ny = static_cast<std::size_t>(grid_.cells[1]);
+  const auto nz = static_cast<std::size_t>(grid_.cells[2]);
+  nn_ = (nx + 1) * (ny + 1) * (nz + 1);
+  nf_ = {(nx + 1) * ny * nz, nx * (ny + 1) * nz, nx * ny * (nz + 1)};
+  v0_ = grid_.spacing[0] * grid_.spacing[1] * grid_.spacing[2];
+  h_ = std::min({grid_.spacing[0], grid_.spacing[1], grid_.spacing[2]});
+
+  vol_.assign(nm_, std::vector<double>(nc_, 0.0));
+  mass_.assign(nm_, std::vector<double>(nc_, 0.0));
+  ener_.assign(nm_, std::vector<double>(nc_, 0.0));
+  pm_.assign(nm_, std::vector<double>(nc_, 0.0));
+  p_.assign(nc_, 0.0);
+  ph_.assign(nc_, 0.0);
+  q_.assign(nc_, 0.0);
+  rho_c_.assign(nc_, 0.0);
+  c_c_.assign(nc_, 0.0);
+  hg_.assign(12 * nc_, 0.0);
+  for (int d = 0; d < 3; ++d) {
+    u_[d].assign(nn_, 0.0);
+    unew_[d].assign(nn_, 0.0);
+    f_[d].assign(nn_, 0.0);
+    dvf_[d].assign(nf_[d], 0.0);
+  }
+  nmass_.assign(nn_, 0.0);
+  nmass_new_.assign(nn_, 0.0);
+  dke_.assign(nn_, 0.0);
+  const std::size_t nfmax = std::max({nf_[0], nf_[1], nf_[2]});
+  fv_.assign(nm_, std::vector<double>(nfmax, 0.0));
+  fm_.assign(nm_, std::vector<double>(nfmax, 0.0));
+  fe_.assign(nm_, std::vector<double>(nfmax, 0.0));
+  fmass_.assign(nfmax, 0.0);
+  const std::size_t npsi = (nx + 2) * (ny + 2) * (nz + 2);
+  for (auto& g : psi_) g.assign(npsi, 0.0);
+  plane_sum_.assign(static_cast<std::size_t>(std::max({nx, ny, nz})) + 2, 0.0);
+  totals_.outflow_mass_kg.assign(nm_, 0.0);
+  double rho_min = std::numeric_limits<double>::infinity();
+  for (int m : massive_) rho_min = std::min(rho_min, mat_[m].rho0_kg_m3);
+  if (!std::isfinite(rho_min) || rho_min <= 0) rho_min = 1.0;
+  tiny_mass_ = 1e-10 * rho_min * v0_ / 8.0;
+}
+
+std::size_t EulerSolver::memory_bytes() const {
+  std::size_t n = 0;
+  auto add = [&n](const std::vector<double>& v) { n += v.capacity() * sizeof(double); };
+  for (int m = 0; m < nm_; ++m) {
+    add(vol_[m]);
+    add(mass_[m]);
+    add(ener_[m]);
+    add(pm_[m]);
+    add(fv_[m]);
+    add(fm_[m]);
+    add(fe_[m]);
+  }
+  add(p_), add(ph_), add(q_), add(rho_c_), add(c_c_), add(hg_), add(nmass_), add(nmass_new_),
+      add(dke_);
+  add(fmass_), add(plane_sum_);
+  for (int d = 0; d < 3; ++d) add(u_[d]), add(unew_[d]), add(f_[d]), add(dvf_[d]);
+  for (const auto& g : psi_) add(g);
+  return n;
+}
+
+// ------------------------------------------------------------------------------------ set-up
+void EulerSolver::set_material(std::size_t c, int m, double fraction, double rho, double e) {
+  vol_[m][c] = fraction * v0_;
+  mass_[m][c] = mat_[m].kind == MaterialKind::empty ? 0.0 : fraction * v0_ * rho;
+  ener_[m][c] = mass_[m][c] * e;
+}
+
+void EulerSolver::fill_void() {
+  for (std::size_t c = 0; c < nc_; ++c) {
+    double v = 0;
+    for (int m = 0; m < nm_; ++m)
+      if (m != filler_) v += vol_[m][c];
+    if (v > v0_) {
+      // Over-full cell (overlapping set-up): scale down the others so volumes close.
+      for (int m = 0; m < nm_; ++m)
+        if (m != filler_) {
+          const double s = v0_ / v;
+          vol_[m][c] *= s;
+        }
+      v = v0_;
+    }
+    const double rest = v0_ - v;
+    if (mat_[filler_].kind == MaterialKind::empty) {
+      vol_[filler_][c] = rest;
+    } else if (vol_[filler_][c] <= 0 && rest > 0) {
+      throw std::invalid_argument("fill_void: no void material and an unfilled cell");
+    }
+  }
+}
+
+void EulerSolver::set_node_velocity(std::size_t n, double ux, double uy, double uz) {
+  u_[0][n] = ux, u_[1][n] = uy, u_[2][n] = uz;
+}
+
+void EulerSolver::set_velocity_where_mass(double ux, double uy, double uz) {
+  compute_nodal_mass();
+  for (std::size_t n = 0; n < nn_; ++n)
+    if (nmass_[n] > tiny_mass_) set_node_velocity(n, ux, uy, uz);
+}
+
+void EulerSolver::initialise() {
+  compute_nodal_mass();
+  update_box();
+  for (std::size_t n = 0; n < nn_; ++n)
+    if (!(nmass_[n] > tiny_mass_)) u_[0][n] = u_[1][n] = u_[2][n] = 0.0;
+  apply_velocity_bc(false);
+  totals_ = Totals{};
+  totals_.outflow_mass_kg.assign(nm_, 0.0);
+  cell_pass();
+  dt_initial_ = dt_next_;
+  initialised_ = true;
+}
+
+// ------------------------------------------------------------------------------------ errors
+void EulerSolver::fail(std::size_t c, int m, const std::string& cause) const {
+  const int nx = grid_.cells[0], ny = grid_.cells[1];
+  const int i = static_cast<int>(c % nx), j = static_cast<int>((c / nx) % ny),
+            k = static_cast<int>(c / (static_cast<std::size_t>(nx) * ny));
+  std::ostringstream s;
+  s.precision(6);
+  s << "Euler cell (" << i << "," << j << "," << k << ")";
+  if (m >= 0) s << ", material '" << mat_[m].name << "'";
+  s << ", t = " << time_ << " s, cycle " << cycle_ << ": " << cause;
+  throw SolverError(s.str());
+}
+
+// ------------------------------------------------------------------------------ refresh parts
+void EulerSolver::compute_nodal_mass() {
+  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        double s = 0;
+        for (int ck = k - 1; ck <= k; ++ck) {
+          if (ck < 0 || ck >= nz) continue;
+          for (int cj = j - 1; cj <= j; ++cj) {
+            if (cj < 0 || cj >= ny) continue;
+            for (int ci = i - 1; ci <= i; ++ci) {
+              if (ci < 0 || ci >= nx) continue;
+              const std::size_t c = grid_.index(ci, cj, ck);
+              for (int m : massive_) s += mass_[m][c];
+            }
+          }
+        }
+        nmass_[node_index(i, j, k)] = 0.125 * s;
+      }
+}
+
+void EulerSolver::update_box() {
+  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+  std::array<int, 3> lo{nx, ny, nz}, hi{-1, -1, -1};
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        bool any = false;
+        for (int m : massive_) any = any || mass_[m][c] > 0.0;
+        if (!any) continue;
+        lo = {std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k)};
+        hi = {std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k)};
+      }
+  if (hi[0] < 0) {
+    lo_ = {0, 0, 0};
+    hi_ = {0, 0, 0};
+    return;
+  }
+  const int mg = std::max(2, opt_.active_margin);
+  for (int d = 0; d < 3; ++d) {
+    lo_[d] = std::max(0, lo[d] - mg);
+    hi_[d] = std::min(grid_.cells[d], hi[d] + 1 + mg);
+  }
+  update_parallel();
+}
+
+void EulerSolver::apply_velocity_bc(bool tally) {
+  // Zero normal velocity on walls and symmetry planes. With `tally`, the momentum removed is
+  // the impulse the wall takes and its kinetic energy leaves through the boundary.
+  const int n[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]};
+  for (int f = 0; f < 6; ++f) {
+    if (bc_[f] != FaceBc::wall) continue;
+    const int d = f / 2;
+    const int a = (f % 2 == 0) ? 0 : n[d];
+    const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    double imp = 0, ke = 0;
+    for (int t2 = 0; t2 <= n[d2]; ++t2)
+      for (int t1 = 0; t1 <= n[d1]; ++t1) {
+        int ijk[3];
+        ijk[d] = a, ijk[d1] = t1, ijk[d2] = t2;
+        const std::size_t nd = node_index(ijk[0], ijk[1], ijk[2]);
+        const double un = u_[d][nd];
+        if (un == 0.0) continue;
+        imp += nmass_[nd] * un;
+        ke += 0.5 * nmass_[nd] * un * un;
+        u_[d][nd] = 0.0;
+      }
+    if (tally) {
+      totals_.wall_impulse_N_s[d] += imp;
+      totals_.face_impulse_z_N_s[f] += imp;
+      totals_.boundary_energy_J += ke;
+    } else {
+      pending_wall_impulse_[f] += imp;
+    }
+  }
+}
+
+// --------------------------------------------------------------------------------- cell pass
+void EulerSolver::cell_pass() {
+  const int nx = grid_.cells[0], ny = grid_.cells[1];
+  const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
+  const double h = h_;
+  const double hgl2 = std::cbrt(v0_) * std::cbrt(v0_);
+  const double q1 = opt_.q_quadratic, q2 = opt_.q_linear, qh = opt_.hourglass;
+  const int k0 = lo_[2], k1 = hi_[2];
+  std::vector<double> dt_plane(static_cast<std::size_t>(std::max(k1 - k0, 0)),
+                               std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> dt_cell(dt_plane.size(), 0);
+  std::vector<long long> err_cell(static_cast<std::size_t>(std::max(k1 - k0, 0)), -1);
+  std::vector<int> err_mat(err_cell.size(), -1), err_code(err_cell.size(), 0);
+  std::fill(plane_sum_.begin(), plane_sum_.end(), 0.0);
+
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = k0; k < k1; ++k) {
+    double hg_power = 0;
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        double vsum = 0, msum = 0, pv = 0, c2max = 0;
+        for (int m = 0; m < nm_; ++m) vsum += vol_[m][c];
+        for (int m : massive_) {
+          const double mm = mass_[m][c];
+          pm_[m][c] = 0.0;
+          if (mm == 0.0) continue;
+          const double vv = vol_[m][c];
+          if (!(vv > 0.0) && std::abs(mm) <= tiny_mass_) continue; // round-off debris
+          const double rho = mm / vv;
+          if (!(mm > 0.0) || !(vv > 0.0) || !std::isfinite(rho)) {
+            if (err_cell[k - k0] < 0) {
+              err_cell[k - k0] = static_cast<long long>(c);
+              err_mat[k - k0] = m;
+              err_code[k - k0] = !std::isfinite(rho) || std::isnan(mm) ? 1 : 2;
+            }
+            continue;
+          }
+          const EosState st = eos_evaluate(mat_[m], rho, ener_[m][c] / mm);
+          pm_[m][c] = st.p;
+          pv += vv * st.p;
+          c2max = std::max(c2max, st.c2);
+          msum += mm;
+        }
+        double* hg = &hg_[12 * c];
+        if (!(msum > 0.0)) {
+          p_[c] = q_[c] = rho_c_[c] = c_c_[c] = 0.0;
+          for (int a = 0; a < 12; ++a) hg[a] = 0.0;
+          continue;
+        }
+        const double p = pv / vsum;
+        const double rho_c = msum / vsum;
+        const double cs = std::sqrt(c2max);
+        // Corner velocities, local node a = ax + 2 ay + 4 az.
+        double ux[8], uy[8], uz[8];
+        for (int a = 0; a < 8; ++a) {
+          const std::size_t nd = node_index(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
+          ux[a] = u_[0][nd], uy[a] = u_[1][nd], uz[a] = u_[2][nd];
+        }
+        const double dudx =
+            ((ux[1] + ux[3] + ux[5] + ux[7]) - (ux[0] + ux[2] + ux[4] + ux[6])) / (4.0 * dx);
+        const double dvdy =
+            ((uy[2] + uy[3] + uy[6] + uy[7]) - (uy[0] + uy[1] + uy[4] + uy[5])) / (4.0 * dy);
+        const double dwdz =
+            ((uz[4] + uz[5] + uz[6] + uz[7]) - (uz[0] + uz[1] + uz[2] + uz[3])) / (4.0 * dz);
+        const double div = dudx + dvdy + dwdz;
+        if (!std::isfinite(div)) {
+          if (err_cell[k - k0] < 0) {
+            err_cell[k - k0] = static_cast<long long>(c);
+            err_code[k - k0] = 3;
+          }
+          continue;
+        }
+        const double q = div < 0.0 ? rho_c * h * (q1 * h * div * div - q2 * cs * div) : 0.0;
+        double um[3] = {0, 0, 0};
+        for (int a = 0; a < 8; ++a) um[0] += ux[a], um[1] += uy[a], um[2] += uz[a];
+        const double speed = 0.125 * std::sqrt(um[0] * um[0] + um[1] * um[1] + um[2] * um[2]);
+        const double qd = div < 0.0 ? (q2 * cs + q1 * h * (-div)) : 0.0;
+        const double dtc = h / (qd + std::sqrt(qd * qd + c2max) + speed);
+        if (dtc < dt_plane[k - k0]) dt_plane[k - k0] = dtc, dt_cell[k - k0] = c;
+        p_[c] = p;
+        q_[c] = q;
+        rho_c_[c] = rho_c;
+        c_c_[c] = cs;
+        const double qhg = 0.25 * qh * rho_c * cs * hgl2;
+        for (int al = 0; al < 4; ++al) {
+          double gx = 0, gy = 0, gz = 0;
+          for (int a = 0; a < 8; ++a) {
+            gx += kGamma[al][a] * ux[a];
+            gy += kGamma[al][a] * uy[a];
+            gz += kGamma[al][a] * uz[a];
+          }
+          hg[3 * al + 0] = qhg * gx;
+          hg[3 * al + 1] = qhg * gy;
+          hg[3 * al + 2] = qhg * gz;
+          hg_power += qhg * (gx * gx + gy * gy + gz * gz);
+        }
+      }
+    plane_sum_[k - k0] = hg_power;
+  }
+  for (std::size_t kk = 0; kk < err_cell.size(); ++kk)
+    if (err_cell[kk] >= 0) {
+      const char* cause = err_code[kk] == 1   ? "non-finite density (NaN)"
+                          : err_code[kk] == 2 ? "negative or zero density/volume"
+                                              : "non-finite velocity (NaN)";
+      fail(static_cast<std::size_t>(err_cell[kk]), err_mat[kk], cause);
+    }
+  hg_power_ = 0;
+  for (int k = k0; k < k1; ++k) hg_power_ += plane_sum_[k - k0];
+  double dtmin = std::numeric_limits<double>::infinity();
+  for (std::size_t kk = 0; kk < dt_plane.size(); ++kk)
+    if (dt_plane[kk] < dtmin) dtmin = dt_plane[kk], dt_cell_ = dt_cell[kk];
+  dt_next_ = std::isfinite(dtmin) ? opt_.dt_safety * dtmin : 0.0;
+  (void)nx, (void)ny;
+}
+
+// ----------------------------------------------------------------------------- lagrange step
+void EulerSolver::nodal_forces(const std::vector<double>& pcell) {
+  const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
+  const double area[3] = {dy * dz, dx * dz, dx * dy};
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        double fx = 0, fy = 0, fz = 0;
+        for (int bz = 0; bz < 2; ++bz) {
+          const int ck = k - 1 + bz;
+          if (ck < lo_[2] || ck >= hi_[2]) continue;
+          for (int by = 0; by < 2; ++by) {
+            const int cj = j - 1 + by;
+            if (cj < lo_[1] || cj >= hi_[1]) continue;
+            for (int bx = 0; bx < 2; ++bx) {
+              const int ci = i - 1 + bx;
+              if (ci < lo_[0] || ci >= hi_[0]) continue;
+              const std::size_t c = grid_.index(ci, cj, ck);
+              if (rho_c_[c] == 0.0) continue;
+              const double s = 0.25 * (pcell[c] + q_[c]);
+              // The node is corner (1-bx, 1-by, 1-bz) of this cell.
+              const int a = (1 - bx) + 2 * (1 - by) + 4 * (1 - bz);
+              fx += (bx == 0 ? s : -s) * area[0];
+              fy += (by == 0 ? s : -s) * area[1];
+              fz += (bz == 0 ? s : -s) * area[2];
+              const double* hg = &hg_[12 * c];
+              for (int al = 0; al < 4; ++al) {
+                fx -= kGamma[al][a] * hg[3 * al + 0];
+                fy -= kGamma[al][a] * hg[3 * al + 1];
+                fz -= kGamma[al][a] * hg[3 * al + 2];
+              }
+            }
+          }
+        }
+        const std::size_t nd = node_index(i, j, k);
+        f_[0][nd] = fx, f_[1][nd] = fy, f_[2][nd] = fz;
+      }
+}
+
+void EulerSolver::kick(double dt) {
+  // unew = u + dt F / M (massless nodes stay at rest).
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        const double m = nmass_[nd];
+        for (int d = 0; d < 3; ++d)
+          unew_[d][nd] = m > tiny_mass_ ? u_[d][nd] + dt * f_[d][nd] / m : 0.0;
+      }
+  // Walls and symmetry planes: zero normal velocity.
+  const int n[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]};
+  for (int f = 0; f < 6; ++f) {
+    if (bc_[f] != FaceBc::wall) continue;
+    const int d = f / 2, a = (f % 2 == 0) ? 0 : n[d];
+    if ((f % 2 == 0 && lo_[d] != 0) || (f % 2 == 1 && hi_[d] != n[d])) continue;
+    const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    for (int t2 = lo_[d2]; t2 <= hi_[d2]; ++t2)
+      for (int t1 = lo_[d1]; t1 <= hi_[d1]; ++t1) {
+        int ijk[3];
+        ijk[d] = a, ijk[d1] = t1, ijk[d2] = t2;
+        unew_[d][node_index(ijk[0], ijk[1], ijk[2])] = 0.0;
+      }
+  }
+}
+
+void EulerSolver::face_fluxes(bool average, double dt) {
+  // Face volume flux = dt x area x face-mean normal velocity of unew (or of (u + unew)/2).
+  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+  const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
+  const double area[3] = {dy * dz, dx * dz, dx * dy};
+  for (int d = 0; d < 3; ++d) {
+    const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    int fd[3] = {nx, ny, nz};
+    fd[d] += 1;
+    auto& dv = dvf_[d];
+    const double w = (average ? 0.125 : 0.25) * dt * area[d];
+#pragma omp parallel for schedule(static) if (par_)
+    for (int k = lo_[2]; k < hi_[2] + (d == 2); ++k)
+      for (int j = lo_[1]; j < hi_[1] + (d == 1); ++j)
+        for (int i = lo_[0]; i < hi_[0] + (d == 0); ++i) {
+          const int ijk[3] = {i, j, k};
+          double s = 0;
+          for (int b2 = 0; b2 < 2; ++b2)
+            for (int b1 = 0; b1 < 2; ++b1) {
+              int nijk[3];
+              nijk[d] = ijk[d], nijk[d1] = ijk[d1] + b1, nijk[d2] = ijk[d2] + b2;
+              const std::size_t nd = node_index(nijk[0], nijk[1], nijk[2]);
+              s += average ? u_[d][nd] + unew_[d][nd] : unew_[d][nd];
+            }
+          const std::size_t f =
+              static_cast<std::size_t>(i) +
+              static_cast<std::size_t>(fd[0]) *
+                  (static_cast<std::size_t>(j) + static_cast<std::size_t>(fd[1]) * k);
+          dv[f] = w * s;
+        }
+  }
+}
+
+void EulerSolver::half_step_pressure() {
+  // Predictor: the cell pressure after half a step of compression (void-first closure; cells
+  // with several materials keep p^n).
+  const int nx = grid_.cells[0], ny = grid_.cells[1];
+  const std::size_t fy0 = static_cast<std::size_t>(nx + 1), fy1 = static_cast<std::size_t>(nx),
+                    fz1 = static_cast<std::size_t>(nx) * ny;
+  const bool has_void = mat_[filler_].kind == MaterialKind::empty;
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        ph_[c] = p_[c];
+        if (rho_c_[c] == 0.0) continue;
+        int nmat = 0, last = -1;
+        for (int m : massive_)
+          if (mass_[m][c] > 0.0) ++nmat, last = m;
+        if (nmat != 1) continue;
+        const std::size_t fxi =
+            static_cast<std::size_t>(i) + fy0 * (j + static_cast<std::size_t>(ny) * k);
+        const std::size_t fyi =
+            static_cast<std::size_t>(i) + fy1 * (j + static_cast<std::size_t>(ny + 1) * k);
+        const double dV = (dvf_[0][fxi + 1] - dvf_[0][fxi]) + (dvf_[1][fyi + fy1] - dvf_[1][fyi]) +
+                          (dvf_[2][c + fz1] - dvf_[2][c]);
+        double rest = dV, vv = 0;
+        if (has_void) {
+          vv = vol_[filler_][c];
+          if (vv > 0.0 && dV >= -vv) {
+            vv += dV;
+            rest = 0.0;
+          } else if (vv > 0.0) {
+            rest = dV + vv;
+            vv = 0.0;
+          }
+        }
+        const double vm = vol_[last][c] + rest, mm = mass_[last][c];
+        if (!(vm > 0.0)) continue;
+        const double e = (ener_[last][c] - (p_[c] + q_[c]) * dV) / mm;
+        const double pm = eos_evaluate(mat_[last], mm / vm, e).p;
+        ph_[c] = pm * vm / (vm + vv);
+      }
+}
+
+void EulerSolver::lagrange_step(double dt) {
+  const int nx = grid_.cells[0], ny = grid_.cells[1];
+  // Compatible two-stage (RK2-average) update: forces at the half-step pressure, velocities
+  // u -> unew, and the cells' volume and energy change with the mean velocity (u + unew) / 2, so
+  // the work the nodes receive is exactly the internal energy the cells lose.
+  // 1. Predictor: half a step with the forces of p^n.
+  nodal_forces(p_);
+  kick(0.5 * dt);
+  face_fluxes(false, 0.5 * dt);
+  half_step_pressure();
+  // 2. Corrector: forces of p^{n+1/2}, full kick, mean-velocity face fluxes.
+  nodal_forces(ph_);
+  kick(dt);
+  face_fluxes(true, dt);
+  // Hourglass work with the mean velocity; the wall reaction is the constraint impulse.
+  {
+    double w = 0;
+    for (int k = lo_[2]; k < hi_[2]; ++k)
+      for (int j = lo_[1]; j < hi_[1]; ++j)
+        for (int i = lo_[0]; i < hi_[0]; ++i) {
+          const std::size_t c = grid_.index(i, j, k);
+          if (rho_c_[c] == 0.0) continue;
+          const double* hg = &hg_[12 * c];
+          for (int a = 0; a < 8; ++a) {
+            const std::size_t nd = node_index(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
+            for (int al = 0; al < 4; ++al)
+              for (int d = 0; d < 3; ++d)
+                w += kGamma[al][a] * hg[3 * al + d] * 0.5 * (u_[d][nd] + unew_[d][nd]);
+          }
+        }
+    totals_.hourglass_work_J += dt * w;
+  }
+  {
+    const int n[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]};
+    for (int f = 0; f < 6; ++f) {
+      if (bc_[f] != FaceBc::wall) continue;
+      const int d = f / 2, a = (f % 2 == 0) ? 0 : n[d];
+      const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+      double imp = 0;
+      if ((f % 2 == 0 && lo_[d] == 0) || (f % 2 == 1 && hi_[d] == n[d]))
+        for (int t2 = lo_[d2]; t2 <= hi_[d2]; ++t2)
+          for (int t1 = lo_[d1]; t1 <= hi_[d1]; ++t1) {
+            int ijk[3];
+            ijk[d] = a, ijk[d1] = t1, ijk[d2] = t2;
+            const std::size_t nd = node_index(ijk[0], ijk[1], ijk[2]);
+            // Momentum the fluid would have gained through the wall: the wall's impulse.
+            imp += dt * f_[d][nd] + nmass_[nd] * u_[d][nd];
+          }
+      totals_.wall_impulse_N_s[d] += imp;
+      totals_.face_impulse_z_N_s[f] += imp;
+    }
+  }
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        for (int d = 0; d < 3; ++d) u_[d][nd] = unew_[d][nd];
+      }
+
+  // 4. Cell volume and energy change; the void takes the volume change first (see docs).
+  const std::size_t sx = 1, fy0 = static_cast<std::size_t>(nx + 1);
+  const std::size_t fy1 = static_cast<std::size_t>(nx), fz1 = static_cast<std::size_t>(nx) * ny;
+  const bool has_void = mat_[filler_].kind == MaterialKind::empty;
+  const int k0 = lo_[2], k1 = hi_[2];
+  std::fill(plane_sum_.begin(), plane_sum_.end(), 0.0);
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = k0; k < k1; ++k) {
+    double visc = 0;
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        const std::size_t fxi =
+            static_cast<std::size_t>(i) + fy0 * (j + static_cast<std::size_t>(ny) * k);
+        const std::size_t fyi =
+            static_cast<std::size_t>(i) + fy1 * (j + static_cast<std::size_t>(ny + 1) * k);
+        const std::size_t fzi = c;
+        const double dV = (dvf_[0][fxi + sx] - dvf_[0][fxi]) + (dvf_[1][fyi + fy1] - dvf_[1][fyi]) +
+                          (dvf_[2][fzi + fz1] - dvf_[2][fzi]);
+        if (dV == 0.0) continue;
+        double rest = dV;
+        if (has_void) {
+          const double vv = vol_[filler_][c];
+          if (vv > 0.0 && dV >= -vv) {
+            vol_[filler_][c] = vv + dV;
+            rest = 0.0;
+          } else if (vv > 0.0) {
+            vol_[filler_][c] = 0.0;
+            rest = dV + vv;
+          }
+        }
+        if (rho_c_[c] == 0.0) {
+          // No mass: only void (or nothing) can change volume here.
+          if (rest != 0.0 && has_void) vol_[filler_][c] += rest;
+          continue;
+        }
+        // Remaining volume change to the materials with mass; a single material takes it all,
+        // several share it by V / K (equal pressure increment).
+        int nmat = 0, last = -1;
+        for (int m : massive_)
+          if (mass_[m][c] > 0.0) ++nmat, last = m;
+        // Work of the cell's pressure and viscosity: the same -(p+q) dV the nodes received.
+        const double work = -(ph_[c] + q_[c]) * dV;
+        visc += -q_[c] * dV;
+        if (nmat == 1) {
+          vol_[last][c] += rest;
+          ener_[last][c] += work;
+          continue;
+        }
+        double wsum = 0, msum = 0, wpart = 0;
+        for (int m : massive_) {
+          if (!(mass_[m][c] > 0.0)) continue;
+          const double rho = mass_[m][c] / vol_[m][c];
+          const double c2 = eos_evaluate(mat_[m], rho, ener_[m][c] / mass_[m][c]).c2;
+          wsum += vol_[m][c] / (rho * c2);
+          msum += mass_[m][c];
+        }
+        for (int m : massive_) {
+          if (!(mass_[m][c] > 0.0)) continue;
+          const double rho = mass_[m][c] / vol_[m][c];
+          const double c2 = eos_evaluate(mat_[m], rho, ener_[m][c] / mass_[m][c]).c2;
+          const double dvm = rest * (vol_[m][c] / (rho * c2)) / wsum;
+          vol_[m][c] += dvm;
+          const double de = -(pm_[m][c] + q_[c]) * dvm;
+          ener_[m][c] += de;
+          wpart += de;
+        }
+        // The rest of the cell work (mixed-cell closure error) goes by mass, so energy closes.
+        for (int m : massive_) ener_[m][c] += (work - wpart) * mass_[m][c] / msum;
+      }
+    plane_sum_[k - k0] = visc;
+  }
+  for (int k = k0; k < k1; ++k) totals_.viscous_work_J += plane_sum_[k - k0];
+}
+
+// ------------------------------------------------------------------------------------- remap
+void EulerSolver::remap(double /*dt*/) {
+  // Nodes of the box start the sweeps with no remap energy; masses are those of the cells.
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) dke_[node_index(i, j, k)] = 0.0;
+  // Alternate the sweep order each cycle so the splitting error does not favour one axis.
+  if (cycle_ % 2 == 0) {
+    sweep(0), sweep(1), sweep(2);
+  } else {
+    sweep(2), sweep(1), sweep(0);
+  }
+  apply_velocity_bc(true);
+  deposit_remap_ke();
+}
+
+void EulerSolver::sweep(int d) {
+  const int n[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]};
+  const int nx = n[0], ny = n[1];
+  const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+  const std::size_t cs[3] = {1, static_cast<std::size_t>(nx),
+                             static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny)};
+  int fd[3] = {n[0], n[1], n[2]};
+  fd[d] += 1;
+  const std::size_t fs[3] = {1, static_cast<std::size_t>(fd[0]),
+                             static_cast<std::size_t>(fd[0]) * static_cast<std::size_t>(fd[1])};
+  auto fidx = [&](const int* ijk) {
+    return static_cast<std::size_t>(ijk[0]) + fs[1] * ijk[1] + fs[2] * ijk[2];
+  };
+  auto cidx = [&](const int* ijk) {
+    return static_cast<std::size_t>(ijk[0]) + cs[1] * ijk[1] + cs[2] * ijk[2];
+  };
+  const bool second = opt_.second_order;
+  const int nm = nm_;
+  const int filler = filler_;
+  const auto& dv = dvf_[d];
+  constexpr int kMaxMat = 16;
+
+  // ---- 1. material fluxes through the faces normal to d
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k < hi_[2] + (d == 2); ++k)
+    for (int j = lo_[1]; j < hi_[1] + (d == 1); ++j)
+      for (int i = lo_[0]; i < hi_[0] + (d == 0); ++i) {
+        const int ijk[3] = {i, j, k};
+        const std::size_t f = fidx(ijk);
+        for (int m = 0; m < nm; ++m) fv_[m][f] = fm_[m][f] = fe_[m][f] = 0.0;
+        fmass_[f] = 0.0;
+        const double dvol = dv[f];
+        if (dvol == 0.0) continue;
+        const int a = ijk[d];
+        const double adv = std::abs(dvol), sgn = dvol > 0 ? 1.0 : -1.0;
+        double fvm[kMaxMat];
+        if (a == 0 || a == n[d]) {
+          const FaceBc b = bc_[2 * d + (a == 0 ? 0 : 1)];
+          if (b == FaceBc::wall) continue;
+          int cijk[3] = {i, j, k};
+          if (a == n[d]) cijk[d] -= 1;
+          const std::size_t ci = cidx(cijk);
+          const bool outward = (a == 0) ? dvol < 0 : dvol > 0;
+          double vc = 0;
+          for (int m = 0; m < nm; ++m) vc += vol_[m][ci];
+          double fmsum = 0;
+          for (int m = 0; m < nm; ++m) {
+            if (outward) {
+              fvm[m] = adv * vol_[m][ci] / vc;
+            } else {
+              fvm[m] = (m == filler) ? adv : 0.0;
+            }
+            fv_[m][f] = sgn * fvm[m];
+            if (mat_[m].kind != MaterialKind::empty && vol_[m][ci] > 0.0 && fvm[m] > 0.0) {
+              const double fmv = sgn * fvm[m] * mass_[m][ci] / vol_[m][ci];
+              fm_[m][f] = fmv;
+              fe_[m][f] = mass_[m][ci] > 0 ? fmv * ener_[m][ci] / mass_[m][ci] : 0.0;
+              fmsum += fmv;
+            }
+          }
+          fmass_[f] = fmsum;
+          continue;
+        }
+        // Interior face: donor D upstream, acceptor A downstream, U upstream of the donor.
+        int dijk[3] = {i, j, k};
+        if (dvol > 0) dijk[d] -= 1;
+        const std::size_t D = cidx(dijk);
+        const std::size_t A = dvol > 0 ? cidx(ijk) : D - cs[d];
+        const int au = dvol > 0 ? dijk[d] - 1 : dijk[d] + 1;
+        const bool has_u = au >= 0 && au < n[d];
+        const std::size_t U = has_u ? (dvol > 0 ? D - cs[d] : D + cs[d]) : D;
+        double VD = 0, VA = 0, VU = 0;
+        for (int m = 0; m < nm; ++m) VD += vol_[m][D], VA += vol_[m][A], VU += vol_[m][U];
+        double sum = 0;
+        for (int m = 0; m < nm; ++m) {
+          fvm[m] = 0.0;
+          if (m == filler) continue;
+          const double vd = vol_[m][D];
+          if (vd <= kPure * VD) continue;
+          const double aD = vd / VD;
+          if (aD >= 1.0 - kPure) {
+            fvm[m] = adv;
+            sum += adv;
+            continue;
+          }
+          // Hirt-Nichols donor-acceptor: when the interface lies across the flow (its normal
+          // along d) the downwind fraction decides what leaves first, which keeps it sharp.
+          const double aA = vol_[m][A] / VA, aU = vol_[m][U] / VU;
+          const double gd = std::abs(aA - aU);
+          double gt = 0;
+          for (int t : {d1, d2}) {
+            int p[3] = {dijk[0], dijk[1], dijk[2]}, q[3] = {dijk[0], dijk[1], dijk[2]};
+            p[t] = std::min(p[t] + 1, n[t] - 1);
+            q[t] = std::max(q[t] - 1, 0);
+            const std::size_t cp = cidx(p), cq = cidx(q);
+            double vp = 0, vq = 0;
+            for (int mm = 0; mm < nm; ++mm) vp += vol_[mm][cp], vq += vol_[mm][cq];
+            gt = std::max(gt, std::abs(vol_[m][cp] / vp - vol_[m][cq] / vq));
+          }
+          const double aAD = gd >= gt ? aA : aD;
+          const double cf = std::max((1.0 - aAD) * adv - (1.0 - aD) * VD, 0.0);
+          fvm[m] = std::min(aAD * adv + cf, vd);
+          sum += fvm[m];
+        }
+        if (sum > adv) {
+          const double s = adv / sum;
+          for (int m = 0; m < nm; ++m) fvm[m] *= s;
+          sum = adv;
+        }
+        fvm[filler] = std::max(adv - sum, 0.0);
+        const double nu = std::min(adv / VD, 1.0);
+        // A donor emptied through both its faces of this sweep shares its material between
+        // them in proportion to the face fluxes, so no material volume goes negative.
+        const std::size_t f_other = dvol > 0 ? f - fs[d] : f + fs[d];
+        const double dv_other = dv[f_other];
+        const double other_out = dvol > 0 ? std::max(-dv_other, 0.0) : std::max(dv_other, 0.0);
+        const double share = adv / (adv + other_out);
+        double fmsum = 0;
+        for (int m = 0; m < nm; ++m) {
+          const double md = mass_[m][D], vd = vol_[m][D];
+          bool all = false;
+          if (fvm[m] >= share * vd) {
+            fvm[m] = share * vd;
+            all = share == 1.0;
+          }
+          fv_[m][f] = sgn * fvm[m];
+          if (mat_[m].kind == MaterialKind::empty || fvm[m] <= 0.0) continue;
+          if (!(md > 0.0) || !(vd > 0.0)) continue;
+          if (all) {
+            // Everything leaves: move the mass and energy exactly (no round-off debris).
+            fm_[m][f] = sgn * md;
+            fe_[m][f] = sgn * ener_[m][D];
+            fmsum += sgn * md;
+            continue;
+          }
+          double rho_f = md / vd, e_f = ener_[m][D] / md;
+          if (second && has_u && vol_[m][U] >= (1.0 - 1e-6) * VU &&
+              vol_[m][A] >= (1.0 - 1e-6) * VA && vd >= (1.0 - 1e-6) * VD && mass_[m][U] > 0 &&
+              mass_[m][A] > 0) {
+            const double rD = rho_f, rU = mass_[m][U] / vol_[m][U], rA = mass_[m][A] / vol_[m][A];
+            const double eD = e_f, eU = ener_[m][U] / mass_[m][U], eA = ener_[m][A] / mass_[m][A];
+            rho_f = rD + 0.5 * van_leer(rD - rU, rA - rD) * (1.0 - nu);
+            e_f = eD + 0.5 * van_leer(eD - eU, eA - eD) * (1.0 - nu);
+          }
+          const double fmv = sgn * fvm[m] * rho_f;
+          fm_[m][f] = fmv;
+          fe_[m][f] = fmv * e_f;
+          fmsum += fmv;
+        }
+        fmass_[f] = fmsum;
+      }
+
+  // ---- 2. boundary tallies (serial, deterministic)
+  for (int side = 0; side < 2; ++side) {
+    if (bc_[2 * d + side] != FaceBc::outflow) continue;
+    const int a = side == 0 ? 0 : n[d];
+    if ((side == 0 && lo_[d] != 0) || (side == 1 && hi_[d] != n[d])) continue;
+    for (int t2 = lo_[d2]; t2 < hi_[d2]; ++t2)
+      for (int t1 = lo_[d1]; t1 < hi_[d1]; ++t1) {
+        int ijk[3];
+        ijk[d] = a, ijk[d1] = t1, ijk[d2] = t2;
+        const std::size_t f = fidx(ijk);
+        const double s = side == 0 ? -1.0 : 1.0; // outward sign
+        for (int m = 0; m < nm; ++m) {
+          totals_.outflow_mass_kg[m] += s * fm_[m][f];
+          totals_.boundary_energy_J += s * fe_[m][f];
+        }
+      }
+  }
+
+  // ---- 3. cell update
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const int ijk[3] = {i, j, k};
+        const std::size_t c = cidx(ijk), fl = fidx(ijk), fh = fl + fs[d];
+        for (int m = 0; m < nm; ++m) {
+          vol_[m][c] += fv_[m][fl] - fv_[m][fh];
+          if (mat_[m].kind == MaterialKind::empty) continue;
+          mass_[m][c] += fm_[m][fl] - fm_[m][fh];
+          ener_[m][c] += fe_[m][fl] - fe_[m][fh];
+        }
+      }
+
+  // ---- 4. node-centred mass and momentum fluxes. The node's control volume spans from the
+  // centre of the cell below to the centre of the cell above in d; its faces carry
+  // (phi_low + phi_high) / 8 from each of the (up to) four transverse cells, which keeps the
+  // nodal masses equal to the 1/8 sums of the new cell masses.
+  int pd[3] = {n[0] + 1, n[1] + 1, n[2] + 1};
+  pd[d] += 1;
+  const std::size_t ps[3] = {1, static_cast<std::size_t>(pd[0]),
+                             static_cast<std::size_t>(pd[0]) * static_cast<std::size_t>(pd[1])};
+  const std::size_t ns[3] = {1, static_cast<std::size_t>(n[0] + 1),
+                             static_cast<std::size_t>(n[0] + 1) *
+                                 static_cast<std::size_t>(n[1] + 1)};
+  auto& psi = psi_[0];
+  auto& gx = psi_[1];
+  auto& gy = psi_[2];
+  auto& gz = psi_[3];
+  auto& gk = psi_[4];
+  const double tiny = tiny_mass_;
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2] + (d == 2); ++k)
+    for (int j = lo_[1]; j <= hi_[1] + (d == 1); ++j)
+      for (int i = lo_[0]; i <= hi_[0] + (d == 0); ++i) {
+        const int pijk[3] = {i, j, k};
+        const std::size_t pidx = static_cast<std::size_t>(i) + ps[1] * j + ps[2] * k;
+        const int p = pijk[d];
+        // Mass flux through this node-CV face (between node p-1 and node p).
+        double s = 0;
+        const bool low_b = p == 0, high_b = p == n[d] + 1;
+        const int col = low_b ? 0 : (high_b ? n[d] - 1 : p - 1);
+        if (col >= lo_[d] && col < hi_[d]) {
+          for (int b2 = -1; b2 <= 0; ++b2) {
+            const int c2 = pijk[d2] + b2;
+            if (c2 < lo_[d2] || c2 >= hi_[d2]) continue;
+            for (int b1 = -1; b1 <= 0; ++b1) {
+              const int c1 = pijk[d1] + b1;
+              if (c1 < lo_[d1] || c1 >= hi_[d1]) continue;
+              int fijk[3];
+              fijk[d1] = c1, fijk[d2] = c2;
+              if (low_b) {
+                fijk[d] = 0;
+                s += 0.25 * fmass_[fidx(fijk)];
+              } else if (high_b) {
+                fijk[d] = n[d];
+                s += 0.25 * fmass_[fidx(fijk)];
+              } else {
+                fijk[d] = col;
+                const std::size_t fl = fidx(fijk);
+                s += 0.125 * (fmass_[fl] + fmass_[fl + fs[d]]);
+              }
+            }
+          }
+        }
+        psi[pidx] = s;
+        if (s == 0.0) {
+          gx[pidx] = gy[pidx] = gz[pidx] = gk[pidx] = 0.0;
+          continue;
+        }
+        // Upwind node velocity, van Leer limited (first order next to massless nodes/edges).
+        int nijk[3] = {i, j, k};
+        const int up = s > 0 ? (low_b ? 0 : p - 1) : (high_b ? n[d] : p);
+        nijk[d] = up;
+        const std::size_t nup = node_index(nijk[0], nijk[1], nijk[2]);
+        double uf[3] = {u_[0][nup], u_[1][nup], u_[2][nup]};
+        if (second && !low_b && !high_b) {
+          const int dn = s > 0 ? p : p - 1;
+          const int uu = s > 0 ? p - 2 : p + 1;
+          if (uu >= lo_[d] && uu <= hi_[d] && dn >= lo_[d] && dn <= hi_[d]) {
+            const std::size_t ndn = nup + (dn > up ? ns[d] : -ns[d]);
+            const std::size_t nuu = nup + (uu > up ? ns[d] : -ns[d]);
+            const double mu = nmass_[nup];
+            if (mu > tiny && nmass_[ndn] > tiny && nmass_[nuu] > tiny) {
+              const double nu = std::min(std::abs(s) / mu, 1.0);
+              for (int c = 0; c < 3; ++c) {
+                const double a0 = u_[c][nup] - u_[c][nuu], a1 = u_[c][ndn] - u_[c][nup];
+                uf[c] = u_[c][nup] + 0.5 * van_leer(a0, a1) * (1.0 - nu);
+              }
+            }
+          }
+        }
+        gx[pidx] = s * uf[0];
+        gy[pidx] = s * uf[1];
+        gz[pidx] = s * uf[2];
+        gk[pidx] = 0.5 * s * (uf[0] * uf[0] + uf[1] * uf[1] + uf[2] * uf[2]);
+      }
+
+  // ---- 5. boundary momentum and kinetic energy tallies (serial)
+  for (int side = 0; side < 2; ++side) {
+    if (bc_[2 * d + side] != FaceBc::outflow) continue;
+    if ((side == 0 && lo_[d] != 0) || (side == 1 && hi_[d] != n[d])) continue;
+    const int p = side == 0 ? 0 : n[d] + 1;
+    const double s = side == 0 ? -1.0 : 1.0;
+    for (int t2 = lo_[d2]; t2 <= hi_[d2]; ++t2)
+      for (int t1 = lo_[d1]; t1 <= hi_[d1]; ++t1) {
+        int pijk[3];
+        pijk[d] = p, pijk[d1] = t1, pijk[d2] = t2;
+        const std::size_t pidx =
+            static_cast<std::size_t>(pijk[0]) + ps[1] * pijk[1] + ps[2] * pijk[2];
+        totals_.outflow_momentum_N_s[0] += s * gx[pidx];
+        totals_.outflow_momentum_N_s[1] += s * gy[pidx];
+        totals_.outflow_momentum_N_s[2] += s * gz[pidx];
+        totals_.boundary_energy_J += s * gk[pidx];
+      }
+  }
+
+  // ---- 6. node update: new mass and momentum, u = P / M
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        const std::size_t pl = static_cast<std::size_t>(i) + ps[1] * j + ps[2] * k;
+        const std::size_t pr = pl + ps[d];
+        const double m0 = nmass_[nd];
+        const double m1 = m0 + psi[pl] - psi[pr];
+        const double px = m0 * u_[0][nd] + gx[pl] - gx[pr];
+        const double py = m0 * u_[1][nd] + gy[pl] - gy[pr];
+        const double pz = m0 * u_[2][nd] + gz[pl] - gz[pr];
+        const double ke0 =
+            0.5 * m0 * (u_[0][nd] * u_[0][nd] + u_[1][nd] * u_[1][nd] + u_[2][nd] * u_[2][nd]) +
+            gk[pl] - gk[pr];
+        double vx = 0, vy = 0, vz = 0;
+        if (m1 > tiny) {
+          vx = px / m1, vy = py / m1, vz = pz / m1;
+        }
+        unew_[0][nd] = vx, unew_[1][nd] = vy, unew_[2][nd] = vz;
+        nmass_new_[nd] = m1;
+        dke_[nd] += ke0 - 0.5 * std::max(m1, 0.0) * (vx * vx + vy * vy + vz * vz);
+      }
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        u_[0][nd] = unew_[0][nd], u_[1][nd] = unew_[1][nd], u_[2][nd] = unew_[2][nd];
+        nmass_[nd] = nmass_new_[nd];
+      }
+}
+
+void EulerSolver::deposit_remap_ke() {
+  // The momentum remap loses kinetic energy (it averages velocities); optionally it becomes
+  // heat in the cells around each node, shared by each cell's share of the nodal mass.
+  double total = 0;
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) total += dke_[node_index(i, j, k)];
+  totals_.remap_ke_J += total;
+  if (!opt_.ke_to_internal) return;
+  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+  double lost = 0;
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        if (!(nmass_[nd] > tiny_mass_)) lost += dke_[nd];
+      }
+  totals_.remap_ke_lost_J += lost;
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        double mc = 0;
+        for (int m : massive_) mc += mass_[m][c];
+        if (!(mc > 0.0)) continue;
+        double e = 0;
+        for (int a = 0; a < 8; ++a) {
+          const std::size_t nd = node_index(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
+          if (nmass_[nd] > tiny_mass_) e += dke_[nd] * (0.125 * mc) / nmass_[nd];
+        }
+        for (int m : massive_) ener_[m][c] += e * mass_[m][c] / mc;
+      }
+  (void)nx, (void)ny, (void)nz;
+}
+
+// ------------------------------------------------------------------------------------ refresh
+void EulerSolver::relax_mixed_cells() {
+  // A material with mass sharing a cell with void cannot hold positive pressure against it:
+  // it expands into the void (free expansion, internal energy kept) until its pressure is zero
+  // or the void is gone. Without this, a compressed pocket at a free surface would push for ever.
+  if (mat_[filler_].kind != MaterialKind::empty) return;
+  const int fl = filler_;
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        double vv = vol_[fl][c];
+        if (!(vv > kPure * v0_)) continue;
+        for (int m : massive_) {
+          const double mm = mass_[m][c], v = vol_[m][c];
+          if (!(mm > 0.0) || !(v > 0.0) || !(vv > 0.0)) continue;
+          const double e = ener_[m][c] / mm;
+          const double rho = mm / v;
+          if (eos_pressure_raw(mat_[m], rho, e) <= 0.0) continue;
+          double lo = mm / (v + vv), hi = rho;
+          double vnew;
+          if (eos_pressure_raw(mat_[m], lo, e) >= 0.0) {
+            vnew = v + vv;
+          } else {
+            for (int it = 0; it < 50; ++it) {
+              const double mid = 0.5 * (lo + hi);
+              if (eos_pressure_raw(mat_[m], mid, e) > 0.0)
+                hi = mid;
+              else
+                lo = mid;
+            }
+            vnew = std::min(mm / hi, v + vv);
+          }
+          vv -= vnew - v;
+          vol_[m][c] = vnew;
+        }
+        vol_[fl][c] = std::max(vv, 0.0);
+      }
+}
+
+void EulerSolver::refresh() {
+  // Volumes close to the cell volume (round-off of the sweeps, clipped negative void).
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        double v = 0;
+        for (int m = 0; m < nm_; ++m) {
+          if (vol_[m][c] < 0.0 && !(mass_[m][c] > 0.0)) vol_[m][c] = 0.0;
+          v += vol_[m][c];
+        }
+        if (v > 0.0 && v != v0_) {
+          const double s = v0_ / v;
+          for (int m = 0; m < nm_; ++m) vol_[m][c] *= s;
+        }
+      }
+  relax_mixed_cells();
+  // Nodal masses from the cells (removes the sweeps' round-off), then the new active box.
+  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        double s = 0;
+        for (int ck = std::max(k - 1, 0); ck <= std::min(k, nz - 1); ++ck)
+          for (int cj = std::max(j - 1, 0); cj <= std::min(j, ny - 1); ++cj)
+            for (int ci = std::max(i - 1, 0); ci <= std::min(i, nx - 1); ++ci) {
+              const std::size_t c = grid_.index(ci, cj, ck);
+              for (int m : massive_) s += mass_[m][c];
+            }
+        const std::size_t nd = node_index(i, j, k);
+        nmass_[nd] = 0.125 * s;
+        if (!(nmass_[nd] > tiny_mass_)) u_[0][nd] = u_[1][nd] = u_[2][nd] = 0.0;
+      }
+  update_box_within();
+}
+
+void EulerSolver::update_parallel() {
+  // Threads only pay off on boxes of some size (a barrier costs microseconds; results are the
+  // same either way because every kernel is a gather).
+  const long long cells =
+      static_cast<long long>(hi_[0] - lo_[0]) * (hi_[1] - lo_[1]) * (hi_[2] - lo_[2]);
+  par_ = cells >= 4096 && (hi_[2] - lo_[2]) >= 2;
+}
+
+void EulerSolver::update_box_within() {
+  // Material moves less than a cell per cycle, so the new box lies inside the old one.
+  std::array<int, 3> lo{grid_.cells[0], grid_.cells[1], grid_.cells[2]}, hi{-1, -1, -1};
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        bool any = false;
+        for (int m : massive_) any = any || mass_[m][c] > 0.0;
+        if (!any) continue;
+        lo = {std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k)};
+        hi = {std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k)};
+      }
+  if (hi[0] < 0) {
+    lo_ = hi_ = {0, 0, 0};
+    return;
+  }
+  const int mg = std::max(2, opt_.active_margin);
+  for (int d = 0; d < 3; ++d) {
+    lo_[d] = std::max(0, lo[d] - mg);
+    hi_[d] = std::min(grid_.cells[d], hi[d] + 1 + mg);
+  }
+  update_parallel();
+}
+
+// ------------------------------------------------------------------------------------- cycle
+void EulerSolver::step(double dt_limit) {
+  if (!initialised_) initialise();
+  const double dt = std::min(dt_next_, dt_limit);
+  if (!(dt_next_ > 0.0) || dt_next_ < opt_.dt_min_fraction * dt_initial_) {
+    fail(dt_cell_, -1,
+         "time step collapsed to " + std::to_string(dt) + " s (< " +
+             std::to_string(opt_.dt_min_fraction) + " x initial " + std::to_string(dt_initial_) +
+             " s)");
+  }
+  lagrange_step(dt);
+  remap(dt);
+  refresh();
+  time_ += dt;
+  dt_last_ = dt;
+  ++cycle_;
+  cell_pass();
+}
+
+// ------------------------------------------------------------------------------------ queries
+double EulerSolver::total_mass(int m) const {
+  double s = 0;
+  for (std::size_t c = 0; c < nc_; ++c) s += mass_[m][c];
+  return s;
+}
+
+double EulerSolver::kinetic_energy() const {
+  double s = 0;
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        s += 0.5 * nmass_[nd] *
+             (u_[0][nd] * u_[0][nd] + u_[1][nd] * u_[1][nd] + u_[2][nd] * u_[2][nd]);
+      }
+  return s;
+}
+
+double EulerSolver::internal_energy() const {
+  double s = 0;
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        for (int m : massive_) s += ener_[m][c];
+      }
+  return s;
+}
+
+std::array<double, 3> EulerSolver::momentum() const {
+  std::array<double, 3> s{0, 0, 0};
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        for (int d = 0; d < 3; ++d) s[d] += nmass_[nd] * u_[d][nd];
+      }
+  return s;
+}
+
+// ------------------------------------------------------------------------ analytic set-ups
+namespace {
+template <class Inside>
+std::vector<double> fractions(const GridSpec& g, int samples, Inside inside) {
+  std::vector<double> f(g.num_cells(), 0.0);
+  const int s = std::max(1, samples);
+  const double w = 1.0 / (static_cast<double>(s) * s * s);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < g.cells[2]; ++k)
+    for (int j = 0; j < g.cells[1]; ++j)
+      for (int i = 0; i < g.cells[0]; ++i) {
+        int cnt = 0;
+        for (int c = 0; c < s; ++c)
+          for (int b = 0; b < s; ++b)
+            for (int a = 0; a < s; ++a) {
+              const double x = g.origin[0] + (i + (a + 0.5) / s) * g.spacing[0];
+              const double y = g.origin[1] + (j + (b + 0.5) / s) * g.spacing[1];
+              const double z = g.origin[2] + (k + (c + 0.5) / s) * g.spacing[2];
+              cnt += inside(x, y, z) ? 1 : 0;
+            }
+        f[g.index(i, j, k)] = cnt * w;
+      }
+  return f;
+}
+} // namespace
+
+std::vector<double> sphere_fractions(const GridSpec& g, std::array<double, 3> c, double r,
+                                     int samples) {
+  return fractions(g, samples, [&](double x, double y, double z) {
+    const double dx = x - c[0], dy = y - c[1], dz = z - c[2];
+    return dx * dx + dy * dy + dz * dz <= r * r;
+  });
+}
+
+std::vector<double> cylinder_fractions(const GridSpec& g, double x0, double y0, double r, double z0,
+                                       double z1, int samples) {
+  return fractions(g, samples, [&](double x, double y, double z) {
+    const double dx = x - x0, dy = y - y0;
+    return dx * dx + dy * dy <= r * r && z >= z0 && z <= z1;
+  });
+}
+
+} // namespace si::euler

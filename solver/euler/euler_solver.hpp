@@ -1,0 +1,179 @@
+#pragma once
+// Multi-material Euler solver on a fixed structured grid (docs/euler.md, docs/time-loop.md).
+// One cycle: cell_pass (EOS, viscosity, step) -> lagrange_step (forces, velocities, face volume
+// fluxes, volume/energy change) -> remap (three directionally split sweeps back to the fixed
+// grid) -> refresh (volume closure, mixed-cell relaxation, nodal mass, active box).
+// State is structs of arrays; every kernel gathers (no scatter), so results do not depend on the
+// number of OpenMP threads.
+#include "core/grid.hpp"
+#include "euler/eos.hpp"
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace si::euler {
+
+/// Kinematic kind of a domain face. Symmetry planes and rigid walls are the same here: zero
+/// normal velocity and zero flux. Outflow lets material leave and lets void enter.
+enum class FaceBc : unsigned char { wall, outflow };
+/// Face order: x-, x+, y-, y+, z-, z+.
+enum Face : int { xmin = 0, xmax, ymin, ymax, zmin, zmax };
+
+struct SolverOptions {
+  double dt_safety = 0.67;
+  double q_quadratic = 1.5;      ///< LS-DYNA Q1
+  double q_linear = 0.06;        ///< LS-DYNA Q2
+  double hourglass = 0.1;        ///< viscous hourglass coefficient (LS-DYNA QH, type 1)
+  bool second_order = true;      ///< van Leer limited remap (false: donor cell)
+  bool ke_to_internal = true;    ///< put the kinetic energy the momentum remap removes into heat
+  double dt_min_fraction = 1e-3; ///< abort when dt < this x initial dt
+  int active_margin = 3;         ///< cells kept around the material's bounding box
+};
+
+/// Running totals (SI) over the run, for histories and balances.
+struct Totals {
+  double viscous_work_J = 0;    ///< artificial bulk viscosity work (part of internal energy)
+  double hourglass_work_J = 0;  ///< viscous hourglass dissipation (kept apart from internal)
+  double remap_ke_J = 0;        ///< kinetic energy removed by the momentum remap
+  double remap_ke_lost_J = 0;   ///< part of it on massless nodes (not turned into heat)
+  double boundary_energy_J = 0; ///< energy out through outflow faces and removed by walls
+  std::array<double, 3> wall_impulse_N_s{0, 0, 0};            ///< momentum given to walls (sum)
+  std::array<double, 6> face_impulse_z_N_s{0, 0, 0, 0, 0, 0}; ///< per face, normal component
+  std::array<double, 3> outflow_momentum_N_s{0, 0, 0};
+  std::vector<double> outflow_mass_kg; ///< per material
+};
+
+class EulerSolver {
+public:
+  EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materials, std::array<FaceBc, 6> bc,
+              SolverOptions options = {});
+
+  // ---- set-up -----------------------------------------------------------------------------
+  /// Sets cell c to material `m` occupying `fraction` of it at (rho, e); the rest stays as it
+  /// was. Call fill_void() at the end so volumes close.
+  void set_material(std::size_t cell, int m, double fraction, double rho, double e);
+  /// Gives the remaining volume of every cell to the void material (or the last material).
+  void fill_void();
+  void set_node_velocity(std::size_t node, double ux, double uy, double uz);
+  /// Velocity of every node that carries mass.
+  void set_velocity_where_mass(double ux, double uy, double uz);
+  /// Must be called after set-up: nodal masses, active box, pressures.
+  void initialise();
+
+  // ---- time loop ----------------------------------------------------------------------------
+  /// One full cycle. Throws SolverError (cell, material, time, cause) on breakdown.
+  /// `dt_limit` clips the step (to land on an output or end time).
+  void step(double dt_limit = std::numeric_limits<double>::infinity());
+  /// Step estimate from the current state (what the next step() will use).
+  double next_dt() const { return dt_next_; }
+
+  // ---- phases (public for tests) --------------------------------------------------------------
+  void cell_pass();
+  void lagrange_step(double dt);
+  void remap(double dt);
+  void refresh();
+
+  // ---- queries -----------------------------------------------------------------------------
+  const GridSpec& grid() const { return grid_; }
+  int num_materials() const { return nm_; }
+  const std::vector<MaterialModel>& materials() const { return mat_; }
+  double time() const { return time_; }
+  long long cycle() const { return cycle_; }
+  double last_dt() const { return dt_last_; }
+  double initial_dt() const { return dt_initial_; }
+  std::size_t num_nodes() const { return nn_; }
+  std::size_t node_index(int i, int j, int k) const {
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(grid_.cells[0] + 1) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid_.cells[1] + 1) * k);
+  }
+  double cell_volume() const { return v0_; }
+
+  std::span<const double> volume(int m) const { return vol_[m]; }
+  std::span<const double> mass(int m) const { return mass_[m]; }
+  std::span<const double> energy(int m) const { return ener_[m]; }
+  std::span<const double> pressure() const { return p_; } ///< cell mean pressure (sum alpha p)
+  std::span<const double> viscosity() const { return q_; }
+  std::span<const double> velocity(int d) const { return u_[d]; }
+  std::span<const double> node_mass() const { return nmass_; }
+
+  double total_mass(int m) const;
+  double kinetic_energy() const;
+  double internal_energy() const;
+  std::array<double, 3> momentum() const;
+  const Totals& totals() const { return totals_; }
+  /// Active cell box [lo, hi) (cells with material plus the margin).
+  std::array<int, 3> box_lo() const { return lo_; }
+  std::array<int, 3> box_hi() const { return hi_; }
+  /// Bytes held by the state and work arrays.
+  std::size_t memory_bytes() const;
+
+  /// Time shift for restarts and tests.
+  void set_time(double t) { time_ = t; }
+
+private:
+  void compute_nodal_mass();
+  void update_box();
+  void update_box_within();
+  void update_parallel();
+  void apply_velocity_bc(bool tally);
+  void sweep(int d);
+  void nodal_forces(const std::vector<double>& pcell);
+  void kick(double dt);
+  void face_fluxes(bool average, double dt);
+  void half_step_pressure();
+  void deposit_remap_ke();
+  void relax_mixed_cells();
+  [[noreturn]] void fail(std::size_t cell, int m, const std::string& cause) const;
+
+  GridSpec grid_;
+  std::vector<MaterialModel> mat_;
+  std::array<FaceBc, 6> bc_;
+  SolverOptions opt_;
+  int nm_ = 0;
+  int filler_ = 0; ///< material that takes the rest of a face's volume flux (void if present)
+  std::vector<int> massive_; ///< materials with mass (not void)
+  std::size_t nc_ = 0, nn_ = 0;
+  std::array<std::size_t, 3> nf_{0, 0, 0};
+  double v0_ = 0, h_ = 0;
+
+  // cell state, per material
+  std::vector<std::vector<double>> vol_, mass_, ener_;
+  // cell derived
+  std::vector<std::vector<double>> pm_; ///< per material pressure (cell pass)
+  std::vector<double> p_, ph_, q_, rho_c_, c_c_;
+  std::vector<double> hg_; ///< 12 per cell: Q * hourglass mode amplitudes
+  // nodal state
+  std::array<std::vector<double>, 3> u_, unew_, f_;
+  std::vector<double> nmass_, nmass_new_, dke_;
+  // face work arrays
+  std::array<std::vector<double>, 3> dvf_;        ///< Lagrangian face volume fluxes per direction
+  std::vector<std::vector<double>> fv_, fm_, fe_; ///< per material, current sweep
+  std::vector<double> fmass_;                     ///< total mass flux, current sweep
+  std::array<std::vector<double>, 5> psi_;        ///< node-CV faces: mass, 3 momentum, KE fluxes
+  std::vector<double> plane_sum_;                 ///< per-k partial sums (deterministic)
+
+  std::array<int, 3> lo_{0, 0, 0}, hi_{0, 0, 0};
+  double time_ = 0, dt_next_ = 0, dt_last_ = 0, dt_initial_ = 0;
+  long long cycle_ = 0;
+  Totals totals_;
+  std::array<double, 6> pending_wall_impulse_{0, 0, 0, 0, 0, 0};
+  double hg_power_ = 0, tiny_mass_ = 0;
+  std::size_t dt_cell_ = 0;
+  bool initialised_ = false;
+  bool par_ = true;
+};
+
+// ---- analytic initialisers (tests and fall-back when no mesh is given) ---------------------
+/// Fraction of each cell inside a sphere, samples^3 sub-cell points per cell.
+std::vector<double> sphere_fractions(const GridSpec& g, std::array<double, 3> centre, double radius,
+                                     int samples);
+/// Fraction of each cell inside a z-aligned cylinder through (x, y) spanning [z0, z1].
+std::vector<double> cylinder_fractions(const GridSpec& g, double x, double y, double radius,
+                                       double z0, double z1, int samples);
+
+} // namespace si::euler

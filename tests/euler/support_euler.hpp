@@ -1,0 +1,37 @@
+#pragma once
+// Shared helpers of the Euler tests: exact Riemann solver (ideal gas), small set-ups.
+#include "euler/euler_solver.hpp"
+
+#include <array>
+#include <vector>
+
+namespace si::euler::test {
+
+struct Primitive {
+  double rho, u, p;
+};
+
+/// Exact solution of the ideal-gas Riemann problem (Toro, ch. 4) at x/t = s.
+class ExactRiemann {
+public:
+  ExactRiemann(Primitive left, Primitive right, double gamma);
+  Primitive sample(double s) const;
+  double p_star() const { return ps_; }
+  double u_star() const { return us_; }
+
+private:
+  Primitive l_, r_;
+  double g_, cl_, cr_, ps_ = 0, us_ = 0;
+};
+
+/// 1-D shock tube along x on n cells of [0, 1] (walls everywhere), ideal gas gamma 1.4.
+EulerSolver make_shock_tube(int n, Primitive left, Primitive right, double x0, double gamma,
+                            SolverOptions opt = {});
+
+/// Runs to `t_end` exactly (last step clipped).
+void run_to(EulerSolver& s, double t_end);
+
+/// L1 norm over [0,1] of (cell density - exact) for the shock tube.
+double sod_l1_density(const EulerSolver& s, const ExactRiemann& ex, double x0, double t);
+
+} // namespace si::euler::test
