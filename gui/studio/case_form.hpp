@@ -1,0 +1,59 @@
+#pragma once
+// The case panel: one input per field of si::Case, units in the labels, ranges on the spin boxes.
+// Every input has objectName = its TOML key ("projectile.velocity_m_s") so tests and the
+// TOML round trip address fields by name.
+#include "core/case.hpp"
+
+#include <QWidget>
+
+class QDoubleSpinBox;
+class QSpinBox;
+class QComboBox;
+class QLineEdit;
+class QCheckBox;
+class QFormLayout;
+
+namespace si::studio {
+
+class CaseForm : public QWidget {
+  Q_OBJECT
+public:
+  explicit CaseForm(QWidget* parent = nullptr);
+
+  void set_case(const si::Case& c);
+  /// The case described by the form; throws si::InputError (key = field) on text that does not
+  /// parse or on inconsistent fields (layer angle count, output interval, ...).
+  si::Case to_case() const;
+  /// to_case() plus the case reader's own checks when available; false with a message otherwise.
+  bool validate(QString& message) const;
+
+  /// Input widget for a TOML key, or nullptr.
+  QWidget* field(const QString& key) const;
+
+signals:
+  void edited();
+
+private:
+  QDoubleSpinBox* add_double(QFormLayout* form, const QString& key, const QString& label,
+                             double min, double max, int decimals, double step = 0);
+  QSpinBox* add_int(QFormLayout* form, const QString& key, const QString& label, int min, int max);
+  QComboBox* add_combo(QFormLayout* form, const QString& key, const QString& label,
+                       const QStringList& items);
+  QLineEdit* add_text(QFormLayout* form, const QString& key, const QString& label);
+  QCheckBox* add_check(QFormLayout* form, const QString& key, const QString& label);
+
+  double d(const char* key) const;
+  int i(const char* key) const;
+  int combo(const char* key) const;
+  QString text(const char* key) const;
+  bool check(const char* key) const;
+  void set_d(const char* key, double v);
+  void set_i(const char* key, int v);
+  void set_combo(const char* key, int index);
+  void set_text(const char* key, const QString& v);
+  void set_check(const char* key, bool v);
+
+  si::Case base_; ///< keeps what the form does not show (resolved material cards, source file)
+};
+
+} // namespace si::studio

@@ -1,0 +1,385 @@
+#include "studio/main_window.hpp"
+
+#include "studio/case_form.hpp"
+#include "studio/case_io.hpp"
+#include "studio/plot_panel.hpp"
+#include "studio/reactions.hpp"
+#include "studio/render_view.hpp"
+#include "studio/results_panel.hpp"
+#include "studio/run_controller.hpp"
+#include "studio/run_folder.hpp"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+namespace si::studio {
+namespace {
+constexpr int kMaxRecent = 8;
+constexpr const char* kRecentKey = "recentCases";
+
+QString format_seconds(double s) {
+  if (s < 60) return QString("%1 s").arg(s, 0, 'f', 0);
+  return QString("%1 min %2 s").arg(static_cast<int>(s / 60)).arg(static_cast<int>(s) % 60);
+}
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), runs_root_(std::filesystem::current_path() / "runs") {
+  setObjectName("mainWindow");
+  setWindowTitle(tr("SoftImpact Studio"));
+  controller_ = new RunController(this);
+
+  // Centre: results view | plots.
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  split->setObjectName("mainSplitter");
+  results_ = new ResultsPanel(split);
+  plots_ = new PlotPanel(split);
+  split->addWidget(results_);
+  split->addWidget(plots_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  setCentralWidget(split);
+
+  // Left: the case form, scrollable, with its validation message under it.
+  auto* case_dock = new QDockWidget(tr("Case"), this);
+  case_dock->setObjectName("caseDock");
+  auto* case_box = new QWidget(case_dock);
+  auto* case_layout = new QVBoxLayout(case_box);
+  case_layout->setContentsMargins(2, 2, 2, 2);
+  auto* scroll = new QScrollArea(case_box);
+  scroll->setObjectName("caseScroll");
+  form_ = new CaseForm();
+  scroll->setWidget(form_);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(form_->sizeHint().width() + 24);
+  form_message_ = new QLabel(case_box);
+  form_message_->setObjectName("formMessage");
+  form_message_->setWordWrap(true);
+  form_message_->setStyleSheet("color: #b00020;");
+  case_layout->addWidget(scroll, 1);
+  case_layout->addWidget(form_message_);
+  case_dock->setWidget(case_box);
+  addDockWidget(Qt::LeftDockWidgetArea, case_dock);
+  connect(form_, &CaseForm::edited, form_message_, &QLabel::clear);
+
+  // Bottom: log.
+  auto* log_dock = new QDockWidget(tr("Log"), this);
+  log_dock->setObjectName("logDock");
+  log_ = new QPlainTextEdit(log_dock);
+  log_->setObjectName("logPane");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  log_dock->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, log_dock);
+
+  // Status bar: progress, then the picked element.
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName("runProgress");
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  progress_->setMaximumWidth(260);
+  progress_label_ = new QLabel(tr("idle"), this);
+  progress_label_->setObjectName("runStatus");
+  pick_label_ = new QLabel(this);
+  pick_label_->setObjectName("pickLabel");
+  statusBar()->addWidget(progress_);
+  statusBar()->addWidget(progress_label_, 1);
+  statusBar()->addPermanentWidget(pick_label_);
+
+  connect(controller_, &RunController::progress, this, &MainWindow::on_progress);
+  connect(controller_, &RunController::log, this, &MainWindow::log_message);
+  connect(controller_, &RunController::frame, this, [this](std::shared_ptr<const si::Frame> f) {
+    results_->add_frame(std::move(f));
+    refresh_plots();
+  });
+  connect(controller_, &RunController::finished, this, &MainWindow::on_finished);
+  connect(controller_, &RunController::paused_changed, this, [this](bool paused) {
+    if (paused) progress_label_->setText(progress_label_->text() + tr("  (paused)"));
+  });
+  connect(results_, &ResultsPanel::time_changed, plots_, &PlotPanel::set_cursor_time);
+  connect(results_->view(), &RenderView::element_picked, this,
+          [this](int e) { pick_label_->setText(tr("element %1").arg(e)); });
+
+  build_menus();
+  resize(1500, 950);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::build_menus() {
+  auto* tb = addToolBar(tr("Main"));
+  tb->setObjectName("mainToolBar");
+  auto make = [&](const QString& name, const QString& text, const QKeySequence& key = {}) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!key.isEmpty()) a->setShortcut(key);
+    return a;
+  };
+  auto* open_case = make("actionOpenCase", tr("&Open case..."), QKeySequence::Open);
+  auto* save_case = make("actionSaveCase", tr("&Save case as..."), QKeySequence::SaveAs);
+  auto* open_result = make("actionOpenResult", tr("Open &result folder..."));
+  auto* compare = make("actionCompare", tr("&Compare with run..."));
+  auto* png = make("actionExportPng", tr("Export &PNG..."));
+  auto* csv = make("actionExportCsv", tr("Export C&SV..."));
+  auto* run = make("actionRun", tr("&Run"), QKeySequence(Qt::Key_F5));
+  auto* pause = make("actionPause", tr("&Pause"));
+  auto* cancel = make("actionCancel", tr("&Cancel"));
+  auto* quit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
+  connect(quit, &QAction::triggered, this, &QWidget::close);
+
+  reactions_ = {new OpenCaseReaction(open_case, *this),
+                new SaveCaseReaction(save_case, *this),
+                new OpenResultReaction(open_result, *this),
+                new CompareReaction(compare, *this),
+                new ExportPngReaction(png, *this),
+                new ExportCsvReaction(csv, *this),
+                new RunReaction(run, *this),
+                new PauseReaction(pause, *this),
+                new CancelReaction(cancel, *this)};
+
+  auto* file = menuBar()->addMenu(tr("&File"));
+  file->setObjectName("menuFile");
+  file->addAction(open_case);
+  auto* recent = file->addMenu(tr("Recent cases"));
+  recent->setObjectName("menuRecent");
+  new RecentFilesReaction(recent, *this);
+  file->addAction(save_case);
+  file->addSeparator();
+  file->addAction(open_result);
+  file->addAction(compare);
+  file->addSeparator();
+  file->addAction(png);
+  file->addAction(csv);
+  file->addSeparator();
+  file->addAction(quit);
+  auto* run_menu = menuBar()->addMenu(tr("&Run"));
+  run_menu->setObjectName("menuRun");
+  for (auto* a : {run, pause, cancel}) run_menu->addAction(a);
+  for (auto* a : {open_case, save_case, open_result, compare}) tb->addAction(a);
+  tb->addSeparator();
+  for (auto* a : {run, pause, cancel}) tb->addAction(a);
+  tb->addSeparator();
+  for (auto* a : {png, csv}) tb->addAction(a);
+}
+
+QString MainWindow::prompt(PromptKind kind, const QString& title, const QString& filter) const {
+  if (prompt_) return prompt_(kind, title, filter);
+  auto* self = const_cast<MainWindow*>(this);
+  switch (kind) {
+  case PromptKind::open_file:
+    return QFileDialog::getOpenFileName(self, title, {}, filter);
+  case PromptKind::save_file:
+    return QFileDialog::getSaveFileName(self, title, {}, filter);
+  case PromptKind::open_directory:
+    return QFileDialog::getExistingDirectory(self, title);
+  }
+  return {};
+}
+
+void MainWindow::log_message(int level, const QString& text) {
+  const char* colour = level == static_cast<int>(si::LogLevel::error)     ? "#b00020"
+                       : level == static_cast<int>(si::LogLevel::warning) ? "#b36b00"
+                                                                          : "#202020";
+  const char* tag = level == static_cast<int>(si::LogLevel::error)     ? "error: "
+                    : level == static_cast<int>(si::LogLevel::warning) ? "warning: "
+                                                                       : "";
+  log_->appendHtml(
+      QString("<span style='color:%1'>%2%3</span>").arg(colour, tag, text.toHtmlEscaped()));
+}
+
+QStringList MainWindow::recent_files() const {
+  return QSettings().value(kRecentKey).toStringList();
+}
+
+void MainWindow::add_recent(const QString& path) {
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  QStringList files = recent_files();
+  files.removeAll(abs);
+  files.prepend(abs);
+  while (files.size() > kMaxRecent) files.removeLast();
+  QSettings().setValue(kRecentKey, files);
+  emit recent_files_changed();
+}
+
+bool MainWindow::load_case(const QString& path) {
+  try {
+    form_->set_case(load_case_file(path.toStdString()));
+    form_message_->clear();
+    add_recent(path);
+    log_message(0, tr("case %1 loaded").arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    form_message_->setText(QString::fromStdString(e.what()));
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::save_case(const QString& path) {
+  QString message;
+  if (!form_->validate(message)) {
+    form_message_->setText(message);
+    log_message(static_cast<int>(si::LogLevel::error), message);
+    return false;
+  }
+  try {
+    save_case_file(form_->to_case(), path.toStdString());
+    add_recent(path);
+    log_message(0, tr("case saved to %1").arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::start_run() {
+  if (controller_->running()) return false;
+  QString message;
+  if (!form_->validate(message)) {
+    form_message_->setText(message);
+    log_message(static_cast<int>(si::LogLevel::error), tr("not started: %1").arg(message));
+    return false;
+  }
+  const si::Case c = form_->to_case();
+  run_dir_ = c.output.directory.empty() ? runs_root_ / c.name
+                                        : std::filesystem::absolute(c.output.directory);
+  run_name_ = QString::fromStdString(c.name);
+  finished_ = false;
+  history_.reset();
+  compare_history_.reset();
+  results_->clear();
+  results_->set_title(run_name_);
+  plots_->clear();
+  progress_->setValue(0);
+  log_message(0, tr("run %1 -> %2").arg(run_name_, QString::fromStdString(run_dir_.string())));
+  return controller_->start(c, run_dir_);
+}
+
+void MainWindow::toggle_pause() {
+  if (!controller_->running()) return;
+  if (controller_->paused()) {
+    controller_->resume();
+    log_message(0, tr("resumed"));
+  } else {
+    controller_->pause();
+    log_message(0, tr("paused"));
+  }
+}
+
+void MainWindow::cancel_run() {
+  if (!controller_->running()) return;
+  controller_->cancel();
+  log_message(0, tr("cancel requested"));
+}
+
+void MainWindow::on_progress(const si::Progress& p) {
+  const double frac = p.end_time_s > 0 ? p.time_s / p.end_time_s : 0;
+  progress_->setValue(static_cast<int>(1000 * frac));
+  progress_label_->setText(tr("t = %1 / %2 ms   cycle %3   %4 cycles/s   ETA %5")
+                               .arg(p.time_s * 1e3, 0, 'f', 3)
+                               .arg(p.end_time_s * 1e3, 0, 'f', 3)
+                               .arg(p.cycle)
+                               .arg(p.cycles_per_s, 0, 'f', 0)
+                               .arg(format_seconds(p.eta_s)));
+}
+
+void MainWindow::refresh_plots() {
+  if (auto h = try_read_history(run_dir_)) {
+    history_ = std::move(h);
+    plots_->set_history(*history_);
+    plots_->set_cursor_time(results_->current_time());
+  }
+}
+
+void MainWindow::on_finished(bool ok, bool cancelled, const QString& error) {
+  refresh_plots();
+  finished_ = true;
+  if (ok && cancelled) {
+    progress_label_->setText(progress_label_->text() + tr("  (cancelled; partial results kept)"));
+    log_message(
+        static_cast<int>(si::LogLevel::warning),
+        tr("cancelled; partial results in %1").arg(QString::fromStdString(run_dir_.string())));
+  } else if (ok) {
+    progress_->setValue(1000);
+    log_message(0, tr("finished; results in %1").arg(QString::fromStdString(run_dir_.string())));
+  } else {
+    progress_label_->setText(tr("failed: %1").arg(error));
+  }
+  emit run_done(ok, cancelled);
+}
+
+bool MainWindow::open_result(const QString& dir) {
+  if (controller_->running()) return false;
+  try {
+    RunFolder r = load_run_folder(dir.toStdString());
+    run_dir_ = r.directory;
+    run_name_ = QString::fromStdString(r.name);
+    history_ = r.history;
+    compare_history_.reset();
+    results_->set_frames(std::move(r.frames), run_name_);
+    if (history_)
+      plots_->set_history(*history_);
+    else
+      plots_->clear();
+    plots_->set_cursor_time(results_->current_time());
+    log_message(0, tr("opened %1 (%2 frames)").arg(dir).arg(results_->frame_count()));
+    return true;
+  } catch (const std::exception& e) {
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::compare_with(const QString& dir) {
+  try {
+    RunFolder r = load_run_folder(dir.toStdString());
+    compare_name_ = QString::fromStdString(r.name);
+    compare_history_ = r.history;
+    results_->set_compare_frames(std::move(r.frames), compare_name_);
+    plots_->clear();
+    if (history_) plots_->add_history(*history_, run_name_);
+    if (compare_history_) plots_->add_history(*compare_history_, compare_name_);
+    plots_->set_cursor_time(results_->current_time());
+    log_message(0, tr("comparing with %1").arg(dir));
+    return true;
+  } catch (const std::exception& e) {
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::export_png(const QString& path, int width, int height) {
+  try {
+    results_->view()->render_image(width, height).save_png(path.toStdString());
+    log_message(0, tr("image written to %1").arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::export_csv(const QString& path) {
+  try {
+    plots_->export_csv(path.toStdString());
+    log_message(0, tr("plotted series written to %1").arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+} // namespace si::studio

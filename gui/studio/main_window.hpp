@@ -1,0 +1,96 @@
+#pragma once
+// The SoftImpact Studio window: case panel (left), results view and plots (centre), log (bottom),
+// progress in the status bar. Every operation is a public method that the action classes of
+// reactions.hpp call, so tests drive the app without clicks or dialogs.
+#include "core/history.hpp"
+#include "core/run.hpp"
+
+#include <QMainWindow>
+#include <filesystem>
+#include <functional>
+#include <optional>
+
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QMenu;
+
+namespace si::studio {
+
+class CaseForm;
+class ResultsPanel;
+class PlotPanel;
+class RunController;
+class Reaction;
+
+enum class PromptKind { open_file, save_file, open_directory };
+/// Asks the user for a path ("" = cancelled). Tests replace the file dialogs with a function.
+using PathPrompt = std::function<QString(PromptKind, const QString& title, const QString& filter)>;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  CaseForm* case_form() const { return form_; }
+  ResultsPanel* results() const { return results_; }
+  PlotPanel* plots() const { return plots_; }
+  RunController* controller() const { return controller_; }
+  QPlainTextEdit* log_pane() const { return log_; }
+  QProgressBar* progress_bar() const { return progress_; }
+  QLabel* progress_label() const { return progress_label_; }
+  QLabel* form_message() const { return form_message_; }
+
+  void set_prompt(PathPrompt p) { prompt_ = std::move(p); }
+  QString prompt(PromptKind kind, const QString& title, const QString& filter) const;
+  /// Where runs go when the case gives no output directory (default: ./runs).
+  void set_runs_root(const std::filesystem::path& p) { runs_root_ = p; }
+
+  // Operations (each reports failures in the log and the status bar, and returns false).
+  bool load_case(const QString& path);
+  bool save_case(const QString& path);
+  bool start_run();
+  void toggle_pause();
+  void cancel_run();
+  bool open_result(const QString& dir);
+  bool compare_with(const QString& dir);
+  bool export_png(const QString& path, int width = 1200, int height = 900);
+  bool export_csv(const QString& path);
+
+  QStringList recent_files() const;
+  std::filesystem::path current_run_dir() const { return run_dir_; }
+  bool run_finished() const { return finished_; }
+
+signals:
+  void recent_files_changed();
+  void run_done(bool ok, bool cancelled);
+
+private:
+  void build_menus();
+  void add_recent(const QString& path);
+  void log_message(int level, const QString& text);
+  void on_progress(const si::Progress& p);
+  void on_finished(bool ok, bool cancelled, const QString& error);
+  void refresh_plots();
+
+  CaseForm* form_;
+  ResultsPanel* results_;
+  PlotPanel* plots_;
+  RunController* controller_;
+  QPlainTextEdit* log_;
+  QProgressBar* progress_;
+  QLabel* progress_label_;
+  QLabel* form_message_;
+  QLabel* pick_label_;
+  PathPrompt prompt_;
+  std::filesystem::path runs_root_;
+  std::filesystem::path run_dir_;
+  QString run_name_;
+  std::optional<si::History> history_, compare_history_;
+  QString compare_name_;
+  bool finished_ = false;
+  std::vector<Reaction*> reactions_;
+};
+
+} // namespace si::studio

@@ -1,0 +1,172 @@
+#include "studio/plot_panel.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <fstream>
+
+namespace si::studio {
+
+PlotGroup plot_group(const std::string& name, const std::string& unit) {
+  auto has = [&](const char* s) { return name.find(s) != std::string::npos; };
+  if (name.rfind("time", 0) == 0) return PlotGroup::none;
+  if (has("reaction")) return PlotGroup::reaction;
+  if (has("energy") || has("work") || unit == "J") return PlotGroup::energy;
+  if (has("force") || unit == "N") return PlotGroup::force;
+  return PlotGroup::none;
+}
+
+namespace {
+const si::HistoryColumn* time_column(const si::History& h) {
+  for (const auto& c : h.columns())
+    if (c.name.rfind("time", 0) == 0) return &c;
+  return nullptr;
+}
+} // namespace
+
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("plotPanel");
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  const char* titles[3] = {"Contact force", "Boundary reactions", "Energies"};
+  const char* names[3] = {"chartForce", "chartReactions", "chartEnergies"};
+  const char* units[3] = {"N", "N", "J"};
+  for (int i = 0; i < 3; ++i) {
+    auto& c = charts_[i];
+    c.chart = new QChart();
+    c.chart->setTitle(tr(titles[i]));
+    c.chart->legend()->setAlignment(Qt::AlignRight);
+    c.x = new QValueAxis(c.chart);
+    c.x->setTitleText(tr("time [ms]"));
+    c.y = new QValueAxis(c.chart);
+    c.y->setTitleText(QString("[%1]").arg(units[i]));
+    c.chart->addAxis(c.x, Qt::AlignBottom);
+    c.chart->addAxis(c.y, Qt::AlignLeft);
+    auto* view = new QChartView(c.chart, this);
+    view->setObjectName(names[i]);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumHeight(150);
+    layout->addWidget(view);
+  }
+  clear();
+}
+
+void PlotPanel::clear() {
+  runs_.clear();
+  for (auto& c : charts_) {
+    c.chart->removeAllSeries(); // deletes them, the cursor too
+    c.cursor = new QLineSeries();
+    c.cursor->setName("cursor");
+    c.cursor->setObjectName("cursor");
+    c.cursor->setPen(QPen(Qt::darkGray, 1, Qt::DashLine));
+    c.chart->addSeries(c.cursor);
+    c.cursor->attachAxis(c.x);
+    c.cursor->attachAxis(c.y);
+    c.chart->legend()->markers(c.cursor).first()->setVisible(false);
+    c.ymin = 0;
+    c.ymax = 1;
+    c.empty = true;
+    c.x->setRange(0, 1);
+    c.y->setRange(0, 1);
+  }
+}
+
+void PlotPanel::set_history(const si::History& h, const QString& label) {
+  clear();
+  add_history(h, label);
+}
+
+void PlotPanel::add_history(const si::History& h, const QString& label) {
+  runs_.emplace_back(label, h);
+  const auto* t = time_column(h);
+  if (!t) return;
+  const bool second = runs_.size() > 1;
+  for (const auto& col : h.columns()) {
+    const PlotGroup g = plot_group(col.name, col.unit);
+    if (g == PlotGroup::none) continue;
+    auto& c = charts_[static_cast<int>(g)];
+    auto* s = new QLineSeries();
+    const QString name =
+        (label.isEmpty() ? QString() : label + ": ") + QString::fromStdString(col.name);
+    s->setName(name);
+    s->setObjectName(name);
+    QList<QPointF> pts;
+    pts.reserve(static_cast<qsizetype>(col.values.size()));
+    for (std::size_t r = 0; r < col.values.size(); ++r) {
+      pts.append({t->values[r] * 1e3, col.values[r]});
+      if (c.empty) {
+        c.ymin = c.ymax = col.values[r];
+        c.empty = false;
+      }
+      c.ymin = std::min(c.ymin, col.values[r]);
+      c.ymax = std::max(c.ymax, col.values[r]);
+    }
+    s->replace(pts);
+    if (second) {
+      QPen pen = s->pen();
+      pen.setStyle(Qt::DashLine);
+      s->setPen(pen);
+    }
+    c.chart->addSeries(s);
+    s->attachAxis(c.x);
+    s->attachAxis(c.y);
+    const double tmax = t->values.empty() ? 1e-3 : t->values.back();
+    c.x->setRange(0, std::max(c.x->max(), tmax * 1e3));
+    const double pad = 0.05 * std::max(c.ymax - c.ymin, 1e-30);
+    c.y->setRange(c.ymin - pad, c.ymax + pad);
+  }
+  for (auto& c : charts_) update_cursor(c);
+}
+
+void PlotPanel::update_cursor(Chart& c) {
+  c.cursor->replace(QList<QPointF>{{cursor_s_ * 1e3, c.y->min()}, {cursor_s_ * 1e3, c.y->max()}});
+}
+
+void PlotPanel::set_cursor_time(double time_s) {
+  cursor_s_ = time_s;
+  for (auto& c : charts_) update_cursor(c);
+}
+
+QStringList PlotPanel::series_names() const {
+  QStringList out;
+  for (const auto& c : charts_)
+    for (auto* s : c.chart->series())
+      if (s != c.cursor) out << s->name();
+  return out;
+}
+
+int PlotPanel::series_points(const QString& name) const {
+  for (const auto& c : charts_)
+    for (auto* s : c.chart->series())
+      if (s != c.cursor && s->name() == name)
+        return static_cast<int>(static_cast<QLineSeries*>(s)->count());
+  return -1;
+}
+
+void PlotPanel::export_csv(const std::filesystem::path& path) const {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  out.precision(10);
+  for (const auto& [label, h] : runs_) {
+    const auto* t = time_column(h);
+    if (!t) continue;
+    std::vector<const si::HistoryColumn*> cols{t};
+    for (const auto& c : h.columns())
+      if (plot_group(c.name, c.unit) != PlotGroup::none) cols.push_back(&c);
+    if (!label.isEmpty()) out << "# " << label.toStdString() << '\n';
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      out << (i ? "," : "") << cols[i]->name
+          << (cols[i]->unit.empty() ? "" : " [" + cols[i]->unit + "]");
+    out << '\n';
+    for (std::size_t r = 0; r < h.rows(); ++r)
+      for (std::size_t i = 0; i < cols.size(); ++i)
+        out << cols[i]->values[r] << (i + 1 < cols.size() ? "," : "\n");
+  }
+}
+
+} // namespace si::studio

@@ -1,0 +1,249 @@
+#include "studio/results_panel.hpp"
+
+#include "studio/render_view.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QSplitter>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+namespace si::studio {
+
+std::vector<Fringe> fringes_of(const si::Frame& frame) {
+  std::vector<Fringe> out;
+  if (!frame.shell) return out;
+  const auto& s = *frame.shell;
+  auto cell = [&](const std::string& n) -> const si::FieldArray* {
+    for (const auto& f : s.cell_fields)
+      if (f.name == n) return &f;
+    return nullptr;
+  };
+  auto point = [&](const std::string& n) -> const si::FieldArray* {
+    for (const auto& f : s.point_fields)
+      if (f.name == n) return &f;
+    return nullptr;
+  };
+  std::vector<std::string> used;
+  auto add = [&](const si::FieldArray* f, const QString& label, int comp = -1) {
+    if (!f) return;
+    out.push_back({label, f->name, comp});
+    used.push_back(f->name);
+  };
+  // Preferred order first, then whatever else the frame carries.
+  add(cell("damage_mean"), "Damage, mean");
+  for (const auto& f : s.cell_fields)
+    if (f.name.rfind("damage_", 0) == 0 && f.name != "damage_mean")
+      add(&f, QString("Damage %1").arg(QString::fromStdString(f.name.substr(7))));
+  add(cell("failed_layers"), "Failed layers");
+  if (const auto* d = point("displacement")) {
+    out.push_back({"Out-of-plane displacement (z)", d->name, 2});
+    out.push_back({"Displacement magnitude", d->name, -1});
+    used.push_back(d->name);
+  }
+  for (const auto& f : s.cell_fields)
+    if (f.name.find("mises") != std::string::npos || f.name.find("stress") != std::string::npos ||
+        f.name.find("resultant") != std::string::npos)
+      add(&f, QString("Stress: %1").arg(QString::fromStdString(f.name)));
+  auto unused = [&](const std::string& n) {
+    return n != "eroded" && n != "element_id" &&
+           std::find(used.begin(), used.end(), n) == used.end();
+  };
+  for (const auto& f : s.cell_fields)
+    if (unused(f.name)) out.push_back({QString::fromStdString(f.name), f.name, -1});
+  for (const auto& f : s.point_fields)
+    if (unused(f.name)) out.push_back({QString::fromStdString(f.name), f.name, -1});
+  return out;
+}
+
+ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("resultsPanel");
+  auto* top = new QVBoxLayout(this);
+  top->setContentsMargins(0, 0, 0, 0);
+
+  auto* bar = new QHBoxLayout();
+  play_ = new QToolButton(this);
+  play_->setObjectName("playButton");
+  play_->setText(tr("Play"));
+  play_->setCheckable(true);
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setObjectName("timeSlider");
+  slider_->setRange(0, 0);
+  time_label_ = new QLabel(tr("t = -"), this);
+  time_label_->setObjectName("timeLabel");
+  time_label_->setMinimumWidth(110);
+  fringe_ = new QComboBox(this);
+  fringe_->setObjectName("fringeCombo");
+  fringe_->setMinimumContentsLength(18);
+  view_kind_ = new QComboBox(this);
+  view_kind_->setObjectName("viewCombo");
+  view_kind_->addItems({tr("Iso"), tr("Front"), tr("Back"), tr("Section")});
+  gelatin_ = new QCheckBox(tr("Gelatin (vf 0.5)"), this);
+  gelatin_->setObjectName("showGelatin");
+  gelatin_->setChecked(true);
+  eroded_ = new QCheckBox(tr("Hide eroded"), this);
+  eroded_->setObjectName("hideEroded");
+  eroded_->setChecked(true);
+  bar->addWidget(play_);
+  bar->addWidget(slider_, 1);
+  bar->addWidget(time_label_);
+  bar->addWidget(new QLabel(tr("Fringe:"), this));
+  bar->addWidget(fringe_);
+  bar->addWidget(view_kind_);
+  bar->addWidget(gelatin_);
+  bar->addWidget(eroded_);
+  top->addLayout(bar);
+
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  split->setObjectName("viewSplitter");
+  view_ = new RenderView(split);
+  compare_view_ = new RenderView(split);
+  compare_view_->setObjectName("compareView");
+  compare_view_->hide();
+  split->addWidget(view_);
+  split->addWidget(compare_view_);
+  top->addWidget(split, 1);
+
+  timer_ = new QTimer(this);
+  timer_->setObjectName("playTimer");
+  timer_->setInterval(150);
+  connect(timer_, &QTimer::timeout, this, [this] {
+    if (slider_->value() >= slider_->maximum()) {
+      play_->setChecked(false);
+      return;
+    }
+    slider_->setValue(slider_->value() + 1);
+  });
+  connect(play_, &QToolButton::toggled, this, [this](bool on) {
+    if (on && slider_->value() >= slider_->maximum()) slider_->setValue(0);
+    on ? timer_->start() : timer_->stop();
+    play_->setText(on ? tr("Stop") : tr("Play"));
+  });
+  connect(slider_, &QSlider::valueChanged, this, [this] { show_current(); });
+  connect(fringe_, &QComboBox::currentIndexChanged, this, [this] { show_current(); });
+  connect(view_kind_, &QComboBox::currentIndexChanged, this, [this] { show_current(); });
+  connect(gelatin_, &QCheckBox::toggled, this, [this] { show_current(); });
+  connect(eroded_, &QCheckBox::toggled, this, [this] { show_current(); });
+}
+
+void ResultsPanel::clear() {
+  play_->setChecked(false);
+  frames_.clear();
+  compare_frames_.clear();
+  compare_view_->hide();
+  const QSignalBlocker b(slider_);
+  slider_->setRange(0, 0);
+  view_->set_frame(nullptr, scene_options());
+  time_label_->setText(tr("t = -"));
+}
+
+void ResultsPanel::add_frame(std::shared_ptr<const si::Frame> frame) {
+  const bool follow = frames_.empty() || slider_->value() == slider_->maximum();
+  frames_.push_back(std::move(frame));
+  if (frames_.size() == 1) refresh_fringes();
+  const QSignalBlocker b(slider_);
+  slider_->setRange(0, frame_count() - 1);
+  if (follow) slider_->setValue(slider_->maximum());
+  show_current();
+}
+
+void ResultsPanel::set_frames(std::vector<std::shared_ptr<const si::Frame>> frames,
+                              const QString& title) {
+  clear();
+  title_ = title;
+  frames_ = std::move(frames);
+  refresh_fringes();
+  const QSignalBlocker b(slider_);
+  slider_->setRange(0, std::max(0, frame_count() - 1));
+  slider_->setValue(slider_->maximum());
+  show_current();
+}
+
+void ResultsPanel::set_compare_frames(std::vector<std::shared_ptr<const si::Frame>> frames,
+                                      const QString& title) {
+  compare_frames_ = std::move(frames);
+  compare_title_ = title;
+  compare_view_->setVisible(!compare_frames_.empty());
+  show_current();
+}
+
+void ResultsPanel::refresh_fringes() {
+  const QString keep = fringe_->currentText();
+  const QSignalBlocker b(fringe_);
+  fringe_->clear();
+  fringes_.clear();
+  for (const auto& f : frames_)
+    if (f && f->shell) {
+      fringes_ = fringes_of(*f);
+      break;
+    }
+  fringes_.insert(fringes_.begin(), Fringe{tr("Plain surface"), "", -1});
+  for (const auto& f : fringes_) fringe_->addItem(f.label);
+  const int i = fringe_->findText(keep);
+  fringe_->setCurrentIndex(i >= 0 ? i : (fringes_.size() > 1 ? 1 : 0));
+}
+
+bool ResultsPanel::select_fringe(const std::string& field, int component) {
+  for (std::size_t i = 0; i < fringes_.size(); ++i)
+    if (fringes_[i].field == field && fringes_[i].component == component) {
+      fringe_->setCurrentIndex(static_cast<int>(i));
+      return true;
+    }
+  return false;
+}
+
+int ResultsPanel::current_index() const {
+  return frames_.empty() ? -1 : slider_->value();
+}
+
+void ResultsPanel::set_current_index(int index) {
+  slider_->setValue(index);
+}
+
+double ResultsPanel::current_time() const {
+  const int i = current_index();
+  return i >= 0 ? frames_[static_cast<std::size_t>(i)]->time : 0.0;
+}
+
+si::render::SceneOptions ResultsPanel::scene_options() const {
+  si::render::SceneOptions o;
+  const int i = fringe_->currentIndex();
+  if (i >= 0 && i < static_cast<int>(fringes_.size())) {
+    o.field = fringes_[static_cast<std::size_t>(i)].field;
+    o.component = fringes_[static_cast<std::size_t>(i)].component;
+  }
+  o.view = static_cast<si::render::View>(view_kind_->currentIndex());
+  o.show_gelatin = gelatin_->isChecked();
+  o.hide_eroded = eroded_->isChecked();
+  return o;
+}
+
+void ResultsPanel::show_current() {
+  const int i = current_index();
+  if (i < 0) return;
+  const auto& f = frames_[static_cast<std::size_t>(i)];
+  auto opt = scene_options();
+  const QString t = QString("t = %1 ms").arg(f->time * 1e3, 0, 'f', 3);
+  time_label_->setText(t);
+  opt.title = (title_.isEmpty() ? QString() : title_ + "  ").toStdString() + t.toStdString();
+  view_->set_frame(f, opt);
+  if (!compare_frames_.empty()) {
+    // The second run at the nearest output time.
+    const auto& g = *std::min_element(
+        compare_frames_.begin(), compare_frames_.end(), [&](const auto& a, const auto& b) {
+          return std::abs(a->time - f->time) < std::abs(b->time - f->time);
+        });
+    opt.title = (compare_title_ + "  ").toStdString() +
+                QString("t = %1 ms").arg(g->time * 1e3, 0, 'f', 3).toStdString();
+    compare_view_->set_frame(g, opt);
+  }
+  emit time_changed(f->time);
+}
+
+} // namespace si::studio

@@ -1,0 +1,78 @@
+#pragma once
+// Results of one run (and optionally a second one to compare): time slider and play, fringe
+// choice, gelatin / eroded / view options, and one or two RenderViews side by side.
+#include "core/frame.hpp"
+#include "render/renderer.hpp"
+
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+class QSlider;
+class QLabel;
+class QComboBox;
+class QCheckBox;
+class QToolButton;
+class QTimer;
+
+namespace si::studio {
+
+class RenderView;
+
+/// One entry of the fringe menu: a field and a component (-1 = scalar or magnitude).
+struct Fringe {
+  QString label;
+  std::string field;
+  int component = -1;
+};
+/// The fringes a frame offers: damage per direction and mean, failed layers, out-of-plane (z)
+/// displacement and its magnitude, stresses; then any other shell field.
+std::vector<Fringe> fringes_of(const si::Frame& frame);
+
+class ResultsPanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit ResultsPanel(QWidget* parent = nullptr);
+
+  void clear();
+  /// Live runs: appends a frame; the view follows when the slider was at the last frame.
+  void add_frame(std::shared_ptr<const si::Frame> frame);
+  void set_frames(std::vector<std::shared_ptr<const si::Frame>> frames, const QString& title);
+  /// Second run shown beside the first at the nearest time; empty turns compare mode off.
+  void set_compare_frames(std::vector<std::shared_ptr<const si::Frame>> frames,
+                          const QString& title);
+  void set_title(const QString& title) { title_ = title; }
+
+  int frame_count() const { return static_cast<int>(frames_.size()); }
+  int current_index() const;
+  void set_current_index(int index);
+  double current_time() const;
+  si::render::SceneOptions scene_options() const;
+  bool select_fringe(const std::string& field, int component = -1);
+  RenderView* view() const { return view_; }
+  RenderView* compare_view() const { return compare_view_; }
+  bool comparing() const { return !compare_frames_.empty(); }
+
+signals:
+  void time_changed(double time_s);
+
+private:
+  void show_current();
+  void refresh_fringes();
+
+  std::vector<std::shared_ptr<const si::Frame>> frames_, compare_frames_;
+  QString title_, compare_title_;
+  QSlider* slider_;
+  QLabel* time_label_;
+  QToolButton* play_;
+  QTimer* timer_;
+  QComboBox* fringe_;
+  QComboBox* view_kind_;
+  QCheckBox* gelatin_;
+  QCheckBox* eroded_;
+  RenderView* view_;
+  RenderView* compare_view_;
+  std::vector<Fringe> fringes_;
+};
+
+} // namespace si::studio

@@ -1,0 +1,164 @@
+// The worker: a run in a QThread reports progress and frames through queued signals, pauses,
+// cancels promptly and leaves a readable histories.csv; the case form rejects bad input.
+#include "io/history_io.hpp"
+#include "io/results_reader.hpp"
+#include "studio/case_form.hpp"
+#include "studio/case_io.hpp"
+#include "studio/run_controller.hpp"
+#include "studio/synthetic_run.hpp"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTest>
+#include <QThread>
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+using namespace si::studio;
+
+namespace {
+
+si::Case small_case() {
+  si::Case c = default_case(); // materials resolved, as a loaded case file
+  c.name = "gui_small";
+  c.run.end_time_s = 1.0e-3;
+  c.run.output_interval_s = 1.0e-4;
+  c.target.elements_per_side = 8;
+  return c;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(SI_BINARY_DIR) / "tests_gui" / name;
+  fs::remove_all(d);
+  return d;
+}
+
+struct Recorder : QObject {
+  int frames = 0, progress = 0, warnings = 0;
+  bool done = false, ok = false, cancelled = false;
+  Qt::HANDLE frame_thread = nullptr;
+  void attach(RunController& rc) {
+    connect(&rc, &RunController::frame, this, [this](std::shared_ptr<const si::Frame> f) {
+      ASSERT_TRUE(f);
+      ++frames;
+      frame_thread = QThread::currentThreadId();
+    });
+    connect(&rc, &RunController::progress, this, [this](si::Progress) { ++progress; });
+    connect(&rc, &RunController::log, this, [this](int level, QString) {
+      if (level == static_cast<int>(si::LogLevel::warning)) ++warnings;
+    });
+    connect(&rc, &RunController::finished, this, [this](bool o, bool c, QString) {
+      done = true;
+      ok = o;
+      cancelled = c;
+    });
+  }
+};
+
+} // namespace
+
+TEST(Worker, RunsToTheEndWithFramesOnTheGuiThread) {
+  RunController rc;
+  SyntheticRunOptions opt;
+  opt.cycles_per_output = 5;
+  opt.cycle_wall = std::chrono::microseconds(200);
+  rc.set_run_function(make_synthetic_run(opt));
+  Recorder rec;
+  rec.attach(rc);
+  const auto dir = fresh_dir("worker_full");
+  ASSERT_TRUE(rc.start(small_case(), dir));
+  EXPECT_FALSE(rc.start(small_case(), dir)) << "a second run must be refused while one runs";
+  EXPECT_TRUE(QTest::qWaitFor([&] { return rec.done; }, 20000));
+  EXPECT_TRUE(rec.ok);
+  EXPECT_FALSE(rec.cancelled);
+  EXPECT_EQ(rec.frames, 11); // t = 0 and 10 output intervals
+  EXPECT_GT(rec.progress, 0);
+  EXPECT_EQ(rec.warnings, 1);
+  EXPECT_EQ(rec.frame_thread, QThread::currentThreadId()) << "frames must arrive on the GUI thread";
+  const auto h = si::io::read_history_csv(dir / "histories.csv");
+  EXPECT_EQ(h.rows(), 51u); // 50 cycles + t = 0
+  EXPECT_EQ(si::io::list_frames(dir).size(), 11u);
+  EXPECT_FALSE(rc.running());
+}
+
+TEST(Worker, PauseBlocksTheSolverAndCancelReturnsControlQuickly) {
+  RunController rc;
+  SyntheticRunOptions opt;
+  opt.cycles_per_output = 20;
+  opt.cycle_wall = std::chrono::microseconds(5000); // 10 x 20 cycles x 5 ms = 1 s of run
+  rc.set_run_function(make_synthetic_run(opt));
+  Recorder rec;
+  rec.attach(rc);
+  const auto dir = fresh_dir("worker_cancel");
+  ASSERT_TRUE(rc.start(small_case(), dir));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return rec.frames >= 2; }, 10000));
+  rc.pause();
+  QTest::qWait(100);
+  const int frames_paused = rec.frames, progress_paused = rec.progress;
+  QTest::qWait(300);
+  EXPECT_EQ(rec.frames, frames_paused) << "no frame while paused";
+  EXPECT_LE(rec.progress, progress_paused + 1);
+  EXPECT_TRUE(rc.paused());
+  QElapsedTimer clock;
+  clock.start();
+  rc.cancel(); // also releases the paused solver
+  EXPECT_TRUE(QTest::qWaitFor([&] { return rec.done; }, 5000));
+  EXPECT_LT(clock.elapsed(), 1000) << "cancel must return control within one output interval";
+  EXPECT_TRUE(rec.cancelled);
+  EXPECT_LT(rec.frames, 11);
+  const auto h = si::io::read_history_csv(dir / "histories.csv");
+  EXPECT_GT(h.rows(), 1u);
+  EXPECT_LT(h.rows(), 201u);
+  ASSERT_NE(h.find("time_s"), nullptr);
+  EXPECT_LT(h.find("time_s")->values.back(), 1.0e-3);
+  // The folder is readable: every frame the GUI received is listed and loads.
+  const si::io::ResultReader reader(dir);
+  EXPECT_EQ(static_cast<int>(reader.frames().size()), rec.frames);
+  const si::Frame last = reader.load(reader.frames().size() - 1);
+  ASSERT_TRUE(last.shell.has_value());
+  EXPECT_EQ(last.shell->quads.size(), 64u);
+}
+
+TEST(CaseForm, RoundTripsEveryFieldItShows) {
+  CaseForm form;
+  si::Case c = small_case();
+  c.projectile.velocity_m_s = 154.5;
+  c.target.kind = si::TargetKind::half_ring;
+  c.target.layers = 3;
+  c.target.layer_angles_deg = {0, 45, -45};
+  c.euler.symmetry = si::Symmetry::half;
+  c.target.springs.directions = "xyz";
+  c.output.fields = {"damage_mean", "displacement"};
+  form.set_case(c);
+  const si::Case back = form.to_case();
+  EXPECT_EQ(back.name, c.name);
+  EXPECT_DOUBLE_EQ(back.run.end_time_s, c.run.end_time_s);
+  EXPECT_DOUBLE_EQ(back.projectile.velocity_m_s, 154.5);
+  EXPECT_NEAR(back.projectile.length_m, c.projectile.length_m, 1e-8);
+  EXPECT_EQ(back.target.kind, si::TargetKind::half_ring);
+  EXPECT_EQ(back.target.layer_angles_deg, c.target.layer_angles_deg);
+  EXPECT_EQ(back.euler.symmetry, si::Symmetry::half);
+  EXPECT_EQ(back.target.springs.directions, "xyz");
+  EXPECT_EQ(back.output.fields, c.output.fields);
+}
+
+TEST(CaseForm, RejectsABadFieldWithAMessageNamingIt) {
+  CaseForm form;
+  form.set_case(small_case());
+  auto* angles = form.field("target.layer_angles_deg");
+  ASSERT_NE(angles, nullptr);
+  angles->setProperty("text", "0, 45, abc");
+  QString message;
+  EXPECT_FALSE(form.validate(message));
+  EXPECT_TRUE(message.contains("target.layer_angles_deg")) << message.toStdString();
+  EXPECT_TRUE(message.contains("abc")) << message.toStdString();
+  angles->setProperty("text", "0, 45");
+  EXPECT_FALSE(form.validate(message));
+  EXPECT_TRUE(message.contains("one angle per layer")) << message.toStdString();
+  angles->setProperty("text", "0 0 0 0 0 0");
+  EXPECT_TRUE(form.validate(message)) << message.toStdString();
+  // A check only the case reader knows: the material must exist.
+  form.field("target.material")->setProperty("text", "no_such_laminate");
+  EXPECT_FALSE(form.validate(message));
+  EXPECT_TRUE(message.contains("no_such_laminate")) << message.toStdString();
+}
