@@ -59,6 +59,17 @@ double strain_at_strength(const Fabric58& c, const char* strain_key, double eps_
   return used;
 }
 
+/// Undamaged fraction 1 - w of one mode for a driver r > 0 beyond the elastic threshold.
+inline double intact(const Fabric58Mode& md, double r) {
+  return r <= md.rm ? std::exp(-md.inv_me * std::exp(md.m * std::log(r))) : md.slim / r;
+}
+
+/// Driver below which 1 - w rounds to 1 in double precision ((1/m) x^m < 1e-17, x = r / r_m):
+/// damage is skipped there, exactly.
+double elastic_threshold(double rm, double m) {
+  return rm * std::pow(m * 1e-17, 1.0 / m);
+}
+
 Fabric58Mode make_mode(double e, double x, double eps_m, double slim) {
   Fabric58Mode md;
   md.e_over_x = e / x;
@@ -67,21 +78,12 @@ Fabric58Mode make_mode(double e, double x, double eps_m, double slim) {
   md.m = 1.0 / md.ln_rm;
   md.inv_me = 1.0 / (md.m * std::numbers::e);
   md.slim = slim;
+  md.r_lo = elastic_threshold(md.rm, md.m);
   return md;
 }
 
 double limit_or_off(double v) {
   return v > 0.0 ? v : kInf;
-}
-
-/// Undamaged fraction 1 - w of one mode for the driver r (branch-free: both sides computed).
-inline double intact(double r, double m, double inv_me, double ln_rm, double rm, double slim) {
-  const double rr = std::max(r, 1e-300);
-  // Clamping ln r at ln r_m keeps r^m finite on the post-peak side, which is not selected.
-  const double lnr = std::min(std::log(rr), ln_rm);
-  const double pre = std::exp(-inv_me * std::exp(m * lnr));
-  const double post = slim / rr;
-  return r <= rm ? pre : post;
 }
 
 } // namespace
@@ -197,7 +199,9 @@ Fabric58Model prepare_fabric58(const Fabric58& card) {
 }
 
 void Fabric58State::resize(std::size_t n) {
-  for (auto* v : {&wa, &wb, &ws, &eps_eff, &wa_t, &wa_c, &wb_t, &wb_c}) v->assign(n, 0.0);
+  for (auto* v :
+       {&wa, &wb, &ws, &eps_eff, &wa_t, &wa_c, &wb_t, &wb_c, &ka_t, &ka_c, &kb_t, &kb_c, &ks})
+    v->assign(n, 0.0);
   failed.assign(n, 0);
 }
 
@@ -205,7 +209,7 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
                      std::size_t count, const double* e11, const double* e22, const double* g12,
                      double* s11, double* s22, double* s12) {
   const Fabric58Model& md = model;
-  const Fabric58Mode at = md.at, ac = md.ac, bt = md.bt, bc = md.bc, sm = md.s;
+  const Fabric58Mode &at = md.at, &ac = md.ac, &bt = md.bt, &bc = md.bc, &sm = md.s;
   const double ea = md.card.ea, eb = md.card.eb, gab = md.card.gab;
   const double nu_ab = md.nu_ab, nu_ba = md.nu_ba, nn = md.nu_ab * md.nu_ba;
   const double inter = md.interaction, gsc = md.g_over_sc;
@@ -222,6 +226,11 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
   double* wac = state.wa_c.data() + first;
   double* wbt = state.wb_t.data() + first;
   double* wbc = state.wb_c.data() + first;
+  double* kat = state.ka_t.data() + first;
+  double* kac = state.ka_c.data() + first;
+  double* kbt = state.kb_t.data() + first;
+  double* kbc = state.kb_c.data() + first;
+  double* ks = state.ks.data() + first;
   double* eeff = state.eps_eff.data() + first;
   std::uint8_t* failed = state.failed.data() + first;
 
@@ -230,57 +239,62 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
     const double gabs = std::abs(g);
     const double shear_term = inter * (gsc * g) * (gsc * g); // FS = +1 only
 
-    // Fibre (a): mode by the sign of e11; driver r = E|e| / X (+ shear term for FS = +1).
+    // Fibre (a): mode by the sign of e11; driver r = E|e| / X (+ shear term for FS = +1). The
+    // damage law is evaluated only when r exceeds its history (and the elastic threshold):
+    // unloading, reloading below the maximum and small strains cost no exp/log.
     const bool ta = e1 >= 0.0;
-    const double ra_lin = (ta ? at.e_over_x : ac.e_over_x) * e1;
+    const Fabric58Mode& ma = ta ? at : ac;
+    double& ka = ta ? kat[i] : kac[i];
+    double& wa_act = ta ? wat[i] : wac[i];
+    const double ra_lin = ma.e_over_x * e1;
     const double ra = std::sqrt(ra_lin * ra_lin + shear_term);
-    const double fa = intact(ra, ta ? at.m : ac.m, ta ? at.inv_me : ac.inv_me,
-                             ta ? at.ln_rm : ac.ln_rm, ta ? at.rm : ac.rm, ta ? at.slim : ac.slim);
-    const double wa_t = ta ? std::max(wat[i], 1.0 - fa) : wat[i];
-    const double wa_c = ta ? wac[i] : std::max(wac[i], 1.0 - fa);
+    if (ra > ka) {
+      if (ra > ma.r_lo) wa_act = std::max(wa_act, 1.0 - intact(ma, ra));
+      ka = ra;
+    }
 
     // Matrix (b), same form.
     const bool tb = e2 >= 0.0;
-    const double rb_lin = (tb ? bt.e_over_x : bc.e_over_x) * e2;
+    const Fabric58Mode& mb = tb ? bt : bc;
+    double& kb = tb ? kbt[i] : kbc[i];
+    double& wb_act = tb ? wbt[i] : wbc[i];
+    const double rb_lin = mb.e_over_x * e2;
     const double rb = std::sqrt(rb_lin * rb_lin + shear_term);
-    const double fb = intact(rb, tb ? bt.m : bc.m, tb ? bt.inv_me : bc.inv_me,
-                             tb ? bt.ln_rm : bc.ln_rm, tb ? bt.rm : bc.rm, tb ? bt.slim : bc.slim);
-    const double wb_t = tb ? std::max(wbt[i], 1.0 - fb) : wbt[i];
-    const double wb_c = tb ? wbc[i] : std::max(wbc[i], 1.0 - fb);
+    if (rb > kb) {
+      if (rb > mb.r_lo) wb_act = std::max(wb_act, 1.0 - intact(mb, rb));
+      kb = rb;
+    }
 
     // Shear: damage curve to (gamma1, tau1), linear to (GMS, SC), then SLIMS x SC.
-    const double gg = std::max(gabs * gab, 1e-300); // undamaged shear stress magnitude
-    const double fs_curve = intact(gabs * sm.e_over_x, sm.m, sm.inv_me, sm.ln_rm, kInf, 1.0);
-    const double fs_line = (tau1 + slope * (gabs - gamma1)) / gg;
-    const double fs_post = floor_s / gg;
-    const double fsh = gabs <= gamma1 ? fs_curve : (gabs <= gms ? fs_line : fs_post);
-    const double w_s = std::max(ws[i], 1.0 - fsh);
+    if (gabs > ks[i]) {
+      if (gabs > sm.r_lo / sm.e_over_x) {
+        const double gg = gabs * gab; // undamaged shear stress magnitude
+        const double f = gabs <= gamma1 ? intact(sm, gabs * sm.e_over_x)
+                         : gabs <= gms  ? (tau1 + slope * (gabs - gamma1)) / gg
+                                        : floor_s / gg;
+        ws[i] = std::max(ws[i], 1.0 - f);
+      }
+      ks[i] = gabs;
+    }
 
     // Damaged plane-stress stiffness (active sign per direction).
-    const double da = 1.0 - (ta ? wa_t : wa_c);
-    const double db = 1.0 - (tb ? wb_t : wb_c);
-    const double dab = da * db;
-    const double inv_d = 1.0 / (1.0 - dab * nn);
+    const double da = 1.0 - wa_act;
+    const double db = 1.0 - wb_act;
+    const double inv_d = 1.0 / (1.0 - da * db * nn);
 
     // Erosion: the selected criterion's limits; the other's are +infinity.
     const double e12 = 0.5 * g;
     const double eps_e = k_eff * std::sqrt(e1 * e1 + e2 * e2 + e1 * e2 + e12 * e12);
-    const bool fail_now = (eps_e > erode_eff) | (e1 > f11t) | (-e1 > f11c) | (e2 > f22t) |
-                          (-e2 > f22c) | (gabs > f12);
-    const std::uint8_t f = failed[i] | static_cast<std::uint8_t>(fail_now);
-    const double alive = f ? 0.0 : 1.0;
+    const bool fails = (eps_e > erode_eff) | (e1 > f11t) | (-e1 > f11c) | (e2 > f22t) |
+                       (-e2 > f22c) | (gabs > f12);
+    const std::uint8_t f = static_cast<std::uint8_t>(failed[i] | fails);
+    const double alive = f ? 0.0 : 1.0; // failed points carry no stress, forever
 
     s11[i] = alive * da * ea * (e1 + db * nu_ba * e2) * inv_d;
     s22[i] = alive * db * eb * (da * nu_ab * e1 + e2) * inv_d;
-    s12[i] = alive * (1.0 - w_s) * gab * g;
-
-    wat[i] = wa_t;
-    wac[i] = wa_c;
-    wbt[i] = wb_t;
-    wbc[i] = wb_c;
-    wa[i] = std::max(wa_t, wa_c);
-    wb[i] = std::max(wb_t, wb_c);
-    ws[i] = w_s;
+    s12[i] = alive * (1.0 - ws[i]) * gab * g;
+    wa[i] = std::max(wat[i], wac[i]);
+    wb[i] = std::max(wbt[i], wbc[i]);
     eeff[i] = eps_e;
     failed[i] = f;
   }

@@ -27,6 +27,7 @@ struct Fabric58Mode {
   double ln_rm = 0;    ///< ln(r_m) = 1 / m (the exponent argument is clamped there)
   double rm = 0;       ///< r at the peak, E eps_m / X (> 1)
   double slim = 0;     ///< post-peak floor factor SLIM
+  double r_lo = 0;     ///< below this driver 1 - w rounds to 1: the law is not evaluated
 };
 
 /// Constants derived once from the card (effective strains at strength, damage exponents, ...).
@@ -59,6 +60,9 @@ struct Fabric58State {
   std::vector<double> eps_eff;      ///< effective strain used by the erosion criterion
   std::vector<std::uint8_t> failed; ///< 1 = point failed (erosion criterion met)
   std::vector<double> wa_t, wa_c, wb_t, wb_c; ///< damage per sign (tension / compression)
+  /// Largest driver reached per mode (r = E|eps|/X, FS = +1 with the shear term; shear: |g12|):
+  /// the damage law is evaluated only when it grows.
+  std::vector<double> ka_t, ka_c, kb_t, kb_c, ks;
   void resize(std::size_t n);
 };
 
