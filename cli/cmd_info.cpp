@@ -1,11 +1,73 @@
+// softimpact info: the fully resolved case (or every default) as TOML, with unit comments and a
+// short summary. The output is itself a valid case file.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "io/case_file.hpp"
+
+#include <cstdio>
+#include <fmt/core.h>
+#include <memory>
+#include <string>
 
 namespace si::cli {
 
+namespace {
+
+struct InfoOptions {
+  std::string case_file;
+  bool defaults = false;
+};
+
+std::string summary_comment(const si::Case& c) {
+  const si::io::CaseSummary s = si::io::summarize(c);
+  const auto& t = c.target;
+  std::string out = "# Summary (estimates; the mesher and the Euler set-up decide the details)\n";
+  out += fmt::format("#   projectile: {:.4g} kg, {:.4g} m/s, kinetic energy {:.4g} J, momentum "
+                     "{:.4g} N s\n",
+                     s.projectile_mass_kg, c.projectile.velocity_m_s, s.kinetic_energy_J,
+                     s.momentum_N_s);
+  if (t.kind == si::TargetKind::half_ring)
+    out += fmt::format(
+        "#   target: half_ring D = {} m, w = {} m, {} x {} = {} shell elements of about "
+        "{:.3g} mm, impact {}\n",
+        t.diameter_m, t.width_m, t.circumferential_elements, t.axial_elements, s.target_elements,
+        1e3 * s.target_element_size_m, si::io::to_string(t.impact));
+  else
+    out += fmt::format("#   target: {} {} m, {} x {} = {} shell elements of {:.3g} mm\n",
+                       si::io::to_string(t.kind), t.side_m, t.elements_per_side,
+                       t.elements_per_side, s.target_elements, 1e3 * s.target_element_size_m);
+  out +=
+      fmt::format("#   laminate: {} layer(s), {} mm, material {} ({}), boundary {}\n", t.layers,
+                  1e3 * t.thickness_m, t.resolved.name, t.material, si::io::to_string(t.boundary));
+  out += fmt::format("#   euler: about {} x {} x {} = {} cells of {} mm, symmetry {}\n",
+                     s.euler_cell_counts[0], s.euler_cell_counts[1], s.euler_cell_counts[2],
+                     s.euler_cells, 1e3 * c.euler.cell_size_m, si::io::to_string(c.euler.symmetry));
+  return out;
+}
+
+} // namespace
+
 void add_info_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("info", "not implemented yet");
-  cmd->callback([] { throw si::InputError("", 0, "", "'info' is not implemented yet"); });
+  auto opts = std::make_shared<InfoOptions>();
+  auto* cmd = app.add_subcommand(
+      "info", "Print a case fully resolved (defaults filled in, materials inline) with a summary");
+  cmd->add_option("case", opts->case_file, "case file (TOML), see docs/case-format.md");
+  cmd->add_flag("--defaults", opts->defaults,
+                "print every case key with its default value and unit (a valid case file)");
+  cmd->callback([opts] {
+    if (opts->defaults == !opts->case_file.empty())
+      throw si::InputError("softimpact info", 0, "",
+                           opts->defaults
+                               ? "give either a case file or --defaults, not both"
+                               : "give a case file or --defaults (softimpact info --help)");
+    if (opts->defaults) {
+      fmt::print("{}", si::io::case_to_toml(si::io::default_case()));
+      return;
+    }
+    const si::Case c = si::io::load_case(opts->case_file);
+    fmt::print("{}\n{}", summary_comment(c), si::io::case_to_toml(c));
+    std::fflush(stdout);
+  });
 }
 
 } // namespace si::cli

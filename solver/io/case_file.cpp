@@ -327,7 +327,9 @@ Case load_case(const std::filesystem::path& file) {
 }
 
 Case default_case() {
-  return parse_case("", "case.toml", std::filesystem::path(SI_RESOURCE_DIR) / "cases");
+  Case c = parse_case("", "case.toml", std::filesystem::path(SI_RESOURCE_DIR) / "cases");
+  c.source_file.clear(); // built in code, not read from a file
+  return c;
 }
 
 std::string case_to_toml(const Case& c) {

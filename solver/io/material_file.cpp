@@ -297,11 +297,15 @@ Fabric58 load_fabric58(const std::filesystem::path& file) {
   const toml::table root = detail::parse_toml(detail::read_text_file(name, "material file"), name);
   detail::TableReader top(root, name, "");
   const toml::table* mat = top.table("material");
-  top.finish();
   if (!mat) top.require("material", "a [material] table with type = \"fabric58\"");
+  detail::TableReader mr(*mat, name, "material");
+  std::string type;
+  if (mr.read("type", type, {"null", "fabric58"}) && type != "fabric58")
+    mr.fail("type", mat->get("type"),
+            fmt::format("a fabric58 material is expected here, got type \"{}\"", type));
+  top.finish();
   Fabric58 m;
   m.name = file.stem().string();
-  detail::TableReader mr(*mat, name, "material");
   detail::read_fabric58(mr, m, true);
   return m;
 }

@@ -24,11 +24,10 @@ NumberCheck non_positive() {
   return {[](double v) { return std::isfinite(v) && v <= 0; }, "<= 0"};
 }
 NumberCheck at_least(double lo) {
-  return {[lo](double v) { return std::isfinite(v) && v >= lo; }, ">= " + format_double(lo)};
+  return {[lo](double v) { return std::isfinite(v) && v >= lo; }, fmt::format(">= {}", lo)};
 }
 NumberCheck range(double lo, double hi, bool lo_open, bool hi_open) {
-  std::string text = fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", format_double(lo),
-                                 format_double(hi), hi_open ? ")" : "]");
+  std::string text = fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
   return {[=](double v) {
             if (!std::isfinite(v)) return false;
             const bool lo_ok = lo_open ? v > lo : v >= lo;
@@ -115,12 +114,18 @@ std::string quote(std::string_view s) {
 std::string format_double(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  // The shortest %g form that reads back bit-identical keeps files readable (45.02e9 ->
-  // 4.502e+10) and exact.
-  std::string s;
+  // Shortest text that reads back bit-identical: fmt's "{}" (1500, 0.0014) or, when shorter, the
+  // shortest %g form (4.502e+10 rather than 45020000000).
+  std::string s = fmt::format("{}", v);
   for (int p = 1; p <= 17; ++p) {
-    s = fmt::format("{:.{}g}", v, p);
-    if (std::strtod(s.c_str(), nullptr) == v) break;
+    const std::string g = fmt::format("{:.{}g}", v, p);
+    if (std::strtod(g.c_str(), nullptr) == v) {
+      const auto cost = [](const std::string& t) {
+        return t.size() + (t.find_first_of(".eEn") == std::string::npos ? 2 : 0); // + ".0"
+      };
+      if (cost(g) < cost(s)) s = g;
+      break;
+    }
   }
   if (s.find_first_of(".eE") == std::string::npos) s += ".0"; // stays a TOML float
   return s;
@@ -262,8 +267,10 @@ bool TableReader::read(std::string_view key, std::string& out,
   if (!n) return false;
   const auto* s = n->as_string();
   if (!s) {
+    std::vector<std::string> quoted;
+    for (const auto& a : allowed) quoted.push_back(quote(a));
     const std::string what =
-        allowed.empty() ? "a string" : "a string, one of " + join_alternatives(allowed, " or ");
+        allowed.empty() ? "a string" : "a string, one of " + join_alternatives(quoted, " or ");
     fail(key, n, fmt::format("expected {}, got {} {}", what, type_name(*n), describe_value(*n)));
   }
   const std::string& v = s->get();
