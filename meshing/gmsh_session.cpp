@@ -99,9 +99,9 @@ GmshSession::GmshSession(const std::string& model_name) : lock_(gmsh_mutex()) {
   gmsh::option::setNumber("Mesh.MeshSizeMin", 0.0);
   gmsh::option::setNumber("Mesh.MeshSizeMax", 1e22);
   gmsh::option::setNumber("Mesh.Algorithm", 6);
-  // HXT: 3-6x faster than Delaunay (1) here; on one thread it is deterministic (on several its
-  // node order, hence the mesh, changes from run to run).
-  gmsh::option::setNumber("Mesh.Algorithm3D", 10);
+  // Delaunay (1), not HXT (10): HXT is 3x faster here but gives a different mesh on every call,
+  // even on one thread; runs must be reproducible.
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
   gmsh::option::setNumber("General.NumThreads", 1);
   gmsh::option::setNumber("Mesh.MaxNumThreads3D", 1);
   gmsh::option::setNumber("Mesh.RecombineAll", 0);

@@ -74,6 +74,17 @@ TEST(Projectile, CylinderGeometryAndQuality) {
   EXPECT_GT(v / exact, 0.99);
 }
 
+TEST(Projectile, Reproducible) {
+  // Same input, same mesh, call after call (Gmsh state is global: nothing may leak between).
+  si::ProjectileConfig p;
+  const auto a = si::meshing::make_projectile(p, 0.01);
+  const auto b = si::meshing::make_projectile(p, 0.01);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.z, b.z);
+  EXPECT_EQ(a.tets, b.tets);
+}
+
 TEST(Projectile, RejectsBadSizes) {
   si::ProjectileConfig p;
   EXPECT_THROW(si::meshing::make_projectile(p, 0.0), si::InputError);
