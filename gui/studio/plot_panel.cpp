@@ -40,7 +40,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     auto& c = charts_[i];
     c.chart = new QChart();
     c.chart->setTitle(tr(titles[i]));
-    c.chart->legend()->setAlignment(Qt::AlignRight);
+    c.chart->legend()->setAlignment(Qt::AlignBottom);
     c.x = new QValueAxis(c.chart);
     c.x->setTitleText(tr("time [ms]"));
     c.y = new QValueAxis(c.chart);
@@ -51,6 +51,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     view->setObjectName(names[i]);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumHeight(150);
+    view->setMinimumWidth(380);
     layout->addWidget(view);
   }
   clear();

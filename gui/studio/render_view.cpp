@@ -76,6 +76,10 @@ si::render::Image RenderView::render_image(int width, int height) {
   return off.render();
 }
 
+std::array<int, 4> RenderView::colour_bar_box() const {
+  return renderer_ ? renderer_->colour_bar_box() : std::array<int, 4>{0, 0, 0, 0};
+}
+
 std::optional<int> RenderView::pick(int x, int y) {
   if (!frame_) return std::nullopt;
   const double dpr = devicePixelRatioF();

@@ -29,6 +29,8 @@ public:
   const QImage& image() const { return image_; }
   /// Renders `frame_` off-screen at the given size, independent of the widget (PNG export).
   si::render::Image render_image(int width, int height);
+  /// Colour bar box in image pixels (x0, y0, x1, y1; top-left origin).
+  std::array<int, 4> colour_bar_box() const;
   /// Element under widget pixel (x, y), if any.
   std::optional<int> pick(int x, int y);
 

@@ -1,0 +1,235 @@
+// The whole window, driven through its actions like a user would: open a case, run it to the
+// end, read the view's pixels and the plots, cancel a run, reject a bad field, export, compare.
+#include "render/colour_maps.hpp"
+#include "render/renderer.hpp"
+#include "studio/case_form.hpp"
+#include "studio/main_window.hpp"
+#include "studio/plot_panel.hpp"
+#include "studio/render_view.hpp"
+#include "studio/results_panel.hpp"
+#include "studio/run_controller.hpp"
+#include "studio/synthetic_run.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QProgressBar>
+#include <QTest>
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+using namespace si::studio;
+
+namespace {
+
+const fs::path kCase = fs::path(SI_SOURCE_DIR) / "resources/cases/plate_154_coarse.toml";
+const fs::path kRoot = fs::path(SI_BINARY_DIR) / "tests_gui" / "app";
+
+// Fast synthetic run: 0.4 ms in 0.05 ms outputs = 8 intervals x 4 cycles, 9 frames, 33 rows.
+constexpr int kCyclesPerOutput = 4;
+RunFunction fast_run(int cycle_us = 300) {
+  SyntheticRunOptions o;
+  o.cycles_per_output = kCyclesPerOutput;
+  o.cycle_wall = std::chrono::microseconds(cycle_us);
+  return make_synthetic_run(o);
+}
+
+void set_text(MainWindow& w, const char* key, const QString& v) {
+  auto* e = qobject_cast<QLineEdit*>(w.case_form()->field(key));
+  ASSERT_NE(e, nullptr) << key;
+  e->setText(v);
+}
+
+QAction* action(MainWindow& w, const char* name) {
+  auto* a = w.findChild<QAction*>(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a;
+}
+
+int dist(QRgb p, const std::array<double, 3>& c) {
+  return std::max({std::abs(qRed(p) - static_cast<int>(std::lround(255 * c[0]))),
+                   std::abs(qGreen(p) - static_cast<int>(std::lround(255 * c[1]))),
+                   std::abs(qBlue(p) - static_cast<int>(std::lround(255 * c[2])))});
+}
+
+/// Pixels outside `box` within `tol` of the damage map at some t in [t0, t1].
+int damage_pixels(const QImage& im, std::array<int, 4> box, double t0, double t1, int tol = 14) {
+  std::vector<std::array<double, 3>> map;
+  for (int i = 0; i <= 128; ++i)
+    map.push_back(si::render::sequential_colour(t0 + (t1 - t0) * i / 128));
+  int n = 0;
+  for (int y = 0; y < im.height(); ++y)
+    for (int x = 0; x < im.width(); ++x) {
+      if (x >= box[0] && x < box[2] && y >= box[1] && y < box[3]) continue;
+      const QRgb p = im.pixel(x, y);
+      for (const auto& c : map)
+        if (dist(p, c) <= tol) {
+          ++n;
+          break;
+        }
+    }
+  return n;
+}
+
+class App : public ::testing::Test {
+protected:
+  void SetUp() override {
+    w = std::make_unique<MainWindow>();
+    w->controller()->set_run_function(fast_run());
+    w->set_runs_root(kRoot);
+    w->resize(1280, 800);
+    w->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+    ASSERT_TRUE(w->load_case(QString::fromStdString(kCase.string())));
+    set_text(*w, "run.name", "app_run");
+    // 0.4 ms, outputs every 0.05 ms: small enough for a test, several frames.
+    w->case_form()->field("run.end_time_s")->setProperty("value", 0.4);
+    w->case_form()->field("run.output_interval_s")->setProperty("value", 0.05);
+  }
+  bool run_to_end(int timeout_ms = 30000) {
+    bool done = false;
+    QObject::connect(w.get(), &MainWindow::run_done, w.get(), [&](bool, bool) { done = true; });
+    action(*w, "actionRun")->trigger();
+    return QTest::qWaitFor([&] { return done; }, timeout_ms);
+  }
+  std::unique_ptr<MainWindow> w;
+};
+
+} // namespace
+
+TEST_F(App, RunsACaseToTheEndAndShowsDamageColours) {
+  EXPECT_EQ(w->recent_files().value(0), QString::fromStdString(fs::absolute(kCase).string()));
+  ASSERT_TRUE(run_to_end());
+  EXPECT_TRUE(w->run_finished());
+  EXPECT_EQ(w->progress_bar()->value(), 1000);
+  EXPECT_EQ(w->results()->frame_count(), 9);
+  EXPECT_TRUE(action(*w, "actionRun")->isEnabled());
+  EXPECT_FALSE(action(*w, "actionCancel")->isEnabled());
+  EXPECT_TRUE(w->progress_label()->text().contains("cycles/s"))
+      << w->progress_label()->text().toStdString();
+
+  // Plots: one point per history row (t = 0 and 8 x 4 cycles).
+  const QStringList names = w->plots()->series_names();
+  EXPECT_TRUE(names.contains("contact_force_N"));
+  EXPECT_TRUE(names.contains("boundary_reaction_N"));
+  EXPECT_TRUE(names.contains("kinetic_energy_J"));
+  for (const auto& n : names) EXPECT_EQ(w->plots()->series_points(n), 33) << n.toStdString();
+  EXPECT_NEAR(w->plots()->cursor_time(), 0.4e-3, 1e-12) << "cursor follows the last frame";
+
+  // The view, head-on and without the gelatin, shows the damage map on the plate.
+  auto* panel = w->results();
+  ASSERT_TRUE(panel->select_fringe("damage_mean"));
+  panel->findChild<QComboBox*>("viewCombo")->setCurrentIndex(1); // front
+  panel->findChild<QWidget*>("showGelatin")->setProperty("checked", false);
+  const QImage im = panel->view()->image();
+  ASSERT_FALSE(im.isNull());
+  const auto box = panel->view()->colour_bar_box();
+  const int total = im.width() * im.height();
+  const int low = damage_pixels(im, box, 0.0, 0.2), high = damage_pixels(im, box, 0.6, 1.0);
+  EXPECT_GT(low + high, total / 20) << "damage-coloured pixels: " << low + high << " of " << total;
+  EXPECT_GT(high, total / 200) << "damaged zone visible";
+  EXPECT_GT(low, total / 200) << "undamaged plate visible";
+
+  // Time slider moves the cursor and the picture.
+  panel->set_current_index(0);
+  EXPECT_NEAR(w->plots()->cursor_time(), 0.0, 1e-15);
+  EXPECT_LT(damage_pixels(panel->view()->image(), box, 0.6, 1.0), high / 4) << "no damage at t = 0";
+}
+
+TEST_F(App, CancelReturnsControlAndLeavesAReadableFolder) {
+  w->controller()->set_run_function(fast_run(20000)); // 32 cycles x 20 ms: 0.64 s of run
+  bool done = false, cancelled = false;
+  QObject::connect(w.get(), &MainWindow::run_done, w.get(), [&](bool, bool c) {
+    done = true;
+    cancelled = c;
+  });
+  action(*w, "actionRun")->trigger();
+  EXPECT_TRUE(action(*w, "actionCancel")->isEnabled());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w->results()->frame_count() >= 2; }, 10000));
+  QElapsedTimer clock;
+  clock.start();
+  action(*w, "actionCancel")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return done; }, 5000));
+  EXPECT_LT(clock.elapsed(), 500) << "one output interval is 4 cycles = 80 ms here";
+  EXPECT_TRUE(cancelled);
+  EXPECT_TRUE(action(*w, "actionRun")->isEnabled());
+  const int frames = w->results()->frame_count();
+  EXPECT_LT(frames, 9);
+  const fs::path dir = w->current_run_dir();
+  ASSERT_TRUE(w->open_result(QString::fromStdString(dir.string())));
+  EXPECT_EQ(w->results()->frame_count(), frames);
+  EXPECT_GT(w->plots()->series_points("contact_force_N"), 1);
+}
+
+TEST_F(App, ABadFieldIsRejectedWithAMessage) {
+  set_text(*w, "target.layer_angles_deg", "0, 45, x");
+  action(*w, "actionRun")->trigger();
+  EXPECT_FALSE(w->controller()->running());
+  EXPECT_TRUE(w->form_message()->text().contains("target.layer_angles_deg"))
+      << w->form_message()->text().toStdString();
+  // Editing clears the message; a valid form runs.
+  set_text(*w, "target.layer_angles_deg", "0 0 0 0 0 0");
+  w->case_form()->edited();
+  EXPECT_TRUE(w->form_message()->text().isEmpty());
+}
+
+TEST_F(App, ExportsTheRenderersImageAndThePlottedSeries) {
+  ASSERT_TRUE(run_to_end());
+  fs::create_directories(kRoot);
+  const QString png = QString::fromStdString((kRoot / "export.png").string());
+  const QString csv = QString::fromStdString((kRoot / "export.csv").string());
+  ASSERT_TRUE(w->export_png(png, 400, 300));
+  ASSERT_TRUE(w->export_csv(csv));
+  // The PNG is exactly what si_render draws for that frame and those options.
+  si::render::OffscreenRenderer r(400, 300);
+  r.set_frame(*w->results()->view()->frame(), w->results()->view()->options());
+  r.reset_camera();
+  const auto ref = r.render();
+  const QImage got = QImage(png).convertToFormat(QImage::Format_RGBA8888);
+  ASSERT_EQ(got.width(), 400);
+  ASSERT_EQ(got.height(), 300);
+  int differ = 0;
+  for (int y = 0; y < 300; ++y)
+    for (int x = 0; x < 400; ++x) {
+      const auto* a = got.constScanLine(y) + 4 * x;
+      const auto* b = ref.rgba.data() + 4 * (static_cast<std::size_t>(y) * 400 + x);
+      differ += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 3;
+    }
+  EXPECT_EQ(differ, 0);
+  std::ifstream in(csv.toStdString());
+  std::string header, line;
+  std::getline(in, header);
+  int rows = 0;
+  while (std::getline(in, line)) rows += !line.empty();
+  EXPECT_EQ(rows, 33);
+  EXPECT_NE(header.find("contact_force_N [N]"), std::string::npos) << header;
+}
+
+TEST_F(App, MouseRotatesAndComparesTwoRunsSideBySide) {
+  ASSERT_TRUE(run_to_end());
+  const fs::path first = w->current_run_dir();
+  auto* view = w->results()->view();
+  const QImage before = view->image();
+  QTest::mousePress(view, Qt::LeftButton, {}, QPoint(100, 100));
+  QTest::mouseMove(view, QPoint(180, 120));
+  QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(180, 120));
+  EXPECT_NE(view->image(), before) << "a drag rotates the camera";
+
+  // Second run at another speed, then compare with the first.
+  w->case_form()->field("projectile.velocity_m_s")->setProperty("value", 200.0);
+  set_text(*w, "run.name", "app_run_200");
+  ASSERT_TRUE(run_to_end());
+  ASSERT_TRUE(w->compare_with(QString::fromStdString(first.string())));
+  EXPECT_TRUE(w->results()->comparing());
+  EXPECT_TRUE(w->results()->compare_view()->isVisible());
+  EXPECT_FALSE(w->results()->compare_view()->image().isNull());
+  EXPECT_EQ(w->plots()->series_points("app_run_200: contact_force_N"), 33);
+  EXPECT_EQ(w->plots()->series_points("app_run: contact_force_N"), 33);
+}
