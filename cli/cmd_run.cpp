@@ -1,11 +1,104 @@
+// softimpact run CASE.toml [-o DIR] [--threads N]: one simulation with a progress bar.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "driver/run_case.hpp"
+#include "io/case_file.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/core.h>
+#include <omp.h>
+#include <string>
 
 namespace si::cli {
+namespace {
+
+class TerminalProgress : public RunObserver {
+public:
+  void on_progress(const Progress& p) override {
+    const double f = p.end_time_s > 0 ? std::min(1.0, p.time_s / p.end_time_s) : 0.0;
+    const int width = 30, fill = static_cast<int>(f * width + 0.5);
+    std::string bar(static_cast<std::size_t>(fill), '#');
+    bar.resize(width, '.');
+    fmt::print(stderr,
+               "\r[{}] {:5.1f} %  t = {:.4f} / {:.4f} ms  cycle {}  {:.0f} cycles/s  ETA {:.0f} s ",
+               bar, 100 * f, p.time_s * 1e3, p.end_time_s * 1e3, p.cycle, p.cycles_per_s, p.eta_s);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void on_log(LogLevel level, const std::string& msg) override {
+    if (shown_) fmt::print(stderr, "\n");
+    fmt::print(stderr, "{}: {}\n",
+               level == LogLevel::error ? "error"
+                                        : (level == LogLevel::warning ? "warning" : "info"),
+               msg);
+  }
+  void finish() {
+    if (shown_) fmt::print(stderr, "\n");
+  }
+
+private:
+  bool shown_ = false;
+};
+
+template <class T>
+double num(const Summary& s, const std::string& key) {
+  for (const auto& [k, v] : s.entries)
+    if (k == key) {
+      if (const auto* d = std::get_if<double>(&v)) return *d;
+      if (const auto* l = std::get_if<long long>(&v)) return static_cast<double>(*l);
+    }
+  return 0;
+}
+
+} // namespace
 
 void add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "not implemented yet");
-  cmd->callback([] { throw si::InputError("", 0, "", "'run' is not implemented yet"); });
+  auto* cmd = app.add_subcommand("run", "run a case (rigid plate: Wilbeck's test)");
+  static std::string case_file, out_dir;
+  static int threads = 0;
+  cmd->add_option("case", case_file, "case file (TOML)")->required();
+  cmd->add_option("-o,--output", out_dir,
+                  "run folder (default: [output] directory or runs/<case>)");
+  cmd->add_option("--threads", threads, "OpenMP threads (default: [run] threads or all)");
+  cmd->callback([] {
+    Case c = io::load_case(case_file);
+    if (threads > 0) c.run.threads = threads;
+    if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
+    const std::filesystem::path dir =
+        !out_dir.empty() ? std::filesystem::path(out_dir)
+                         : (!c.output.directory.empty() ? std::filesystem::path(c.output.directory)
+                                                        : std::filesystem::path("runs") / c.name);
+    const auto model = driver::make_rigid_plate_model(c);
+    fmt::print("case {}: {} m/s, Euler grid {} x {} x {} cells of {:.1f} mm, {} thread(s) -> {}\n",
+               c.name, c.projectile.velocity_m_s, model.grid.cells[0], model.grid.cells[1],
+               model.grid.cells[2], model.grid.spacing[0] * 1e3, omp_get_max_threads(),
+               dir.string());
+    TerminalProgress obs;
+    driver::RunResult r;
+    try {
+      r = driver::run_case(c, dir, obs);
+    } catch (...) {
+      obs.finish();
+      throw;
+    }
+    obs.finish();
+    const Summary& s = r.summary;
+    fmt::print("{} at t = {:.4f} ms after {} cycles in {:.1f} s ({:.2f} M cell-cycles/s)\n",
+               r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"),
+               r.end_time_s * 1e3, r.cycles, r.wall_s, r.cell_cycles_per_s / 1e6);
+    fmt::print("  centre pressure: peak P_N = {:.2f} ({:.1f} MPa) at t_N = {:.3f}, plateau P_N "
+               "= {:.3f}\n",
+               num<double>(s, "peak.P_N"), num<double>(s, "peak.pressure_Pa") / 1e6,
+               num<double>(s, "peak.t_N"), num<double>(s, "plateau.P_N"));
+    fmt::print(
+        "  impulse {:.2f} N s = {:.3f} m V0, load ends at t_N = {:.2f}, peak force {:.1f} kN\n",
+        num<double>(s, "impulse.N_s"), num<double>(s, "impulse.ratio_to_mV0"),
+        num<double>(s, "load_end_t_N"), num<double>(s, "force.peak_N") / 1e3);
+    fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n",
+               num<double>(s, "energy.error_rel"), num<double>(s, "mass.error_rel"), dir.string());
+  });
 }
 
 } // namespace si::cli

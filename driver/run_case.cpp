@@ -1,0 +1,398 @@
+#include "driver/run_case.hpp"
+
+#include "core/error.hpp"
+#include "io/case_file.hpp"
+#include "io/file_util.hpp"
+#include "io/history_io.hpp"
+#include "io/results_writer.hpp"
+#include "meshing/projectile.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/core.h>
+#include <memory>
+#include <omp.h>
+
+namespace fs = std::filesystem;
+
+namespace si::driver {
+
+using euler::FaceBc;
+
+RigidPlateModel make_rigid_plate_model(const Case& c) {
+  if (c.target.kind != TargetKind::rigid_plate)
+    throw InputError(c.source_file, 0, "target.kind",
+                     "coupled runs (plate, half_ring) are not available yet; this build runs "
+                     "kind = \"rigid_plate\" (Wilbeck's rigid-plate cases)");
+  const EulerConfig& e = c.euler;
+  const double h = e.cell_size_m;
+  if (!(h > 0) || h > 0.05)
+    throw InputError(c.source_file, 0, "euler.cell_size_m", "must be in (0, 0.05] m");
+  if (e.symmetry != Symmetry::none &&
+      (c.projectile.aim_point_m[0] != 0.0 ||
+       (e.symmetry == Symmetry::quarter && c.projectile.aim_point_m[1] != 0.0)))
+    throw InputError(c.source_file, 0, "projectile.aim_point_m",
+                     "must be 0 on the symmetry plane(s); use euler.symmetry = \"none\"");
+  const double R = 0.5 * c.projectile.diameter_m;
+  const double lat = R + e.lateral_margin_m;
+  const int nlat = static_cast<int>(std::ceil(lat / h - 1e-9));
+  const double height = c.projectile.standoff_m + c.projectile.length_m + e.front_margin_m;
+  RigidPlateModel m;
+  GridSpec& g = m.grid;
+  g.spacing = {h, h, h};
+  const bool sym_x = e.symmetry != Symmetry::none, sym_y = e.symmetry == Symmetry::quarter;
+  g.cells = {sym_x ? nlat : 2 * nlat, sym_y ? nlat : 2 * nlat,
+             static_cast<int>(std::ceil(height / h - 1e-9))};
+  for (int d = 0; d < 3; ++d)
+    if (e.cells[d] > 0) g.cells[d] = e.cells[d];
+  g.origin = {sym_x ? 0.0 : -0.5 * g.cells[0] * h, sym_y ? 0.0 : -0.5 * g.cells[1] * h, 0.0};
+  if (g.num_cells() > 400'000'000ull)
+    throw InputError(c.source_file, 0, "euler.cell_size_m",
+                     fmt::format("gives {} cells (over 4e8): use larger cells", g.num_cells()));
+  m.bc = {sym_x ? FaceBc::wall : FaceBc::outflow,
+          FaceBc::outflow,
+          sym_y ? FaceBc::wall : FaceBc::outflow,
+          FaceBc::outflow,
+          FaceBc::wall,
+          FaceBc::outflow};
+  m.symmetry_factor = e.symmetry == Symmetry::quarter ? 4.0
+                      : e.symmetry == Symmetry::half  ? 2.0
+                                                      : 1.0;
+  euler::MaterialModel gel = euler::make_material(c.projectile.resolved);
+  gel.rho0_kg_m3 = c.projectile.density_kg_m3;
+  m.materials = {gel, euler::void_material()};
+  // Probe: the wall cells whose footprint holds the impact point (1, 2 or 4 cells).
+  const double ax = c.projectile.aim_point_m[0], ay = c.projectile.aim_point_m[1];
+  const double tol = 1e-9 * h;
+  for (int j = 0; j < g.cells[1]; ++j)
+    for (int i = 0; i < g.cells[0]; ++i) {
+      const double x0 = g.origin[0] + i * h, y0 = g.origin[1] + j * h;
+      if (ax >= x0 - tol && ax <= x0 + h + tol && ay >= y0 - tol && ay <= y0 + h + tol)
+        m.probe_cells.push_back(g.index(i, j, 0));
+    }
+  if (m.probe_cells.empty())
+    throw InputError(c.source_file, 0, "projectile.aim_point_m", "impact point outside the grid");
+  return m;
+}
+
+std::vector<double> projectile_fractions(const Case& c, const GridSpec& g, bool use_mesh) {
+  const auto& p = c.projectile;
+  if (use_mesh) {
+    const VolumeMesh mesh = meshing::make_projectile(p, std::max(0.5 * g.spacing[0], 0.003));
+    return meshing::cell_volume_fractions(mesh, g, 4);
+  }
+  return euler::cylinder_fractions(g, p.aim_point_m[0], p.aim_point_m[1], 0.5 * p.diameter_m,
+                                   p.standoff_m, p.standoff_m + p.length_m, 4);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::shared_ptr<Frame> make_frame(const euler::EulerSolver& s) {
+  auto fr = std::make_shared<Frame>();
+  fr->time = s.time();
+  fr->cycle = s.cycle();
+  GridFrame g;
+  g.cells = s.grid().cells;
+  g.origin = s.grid().origin;
+  g.spacing = s.grid().spacing;
+  const std::size_t nc = s.grid().num_cells();
+  const double v0 = s.cell_volume();
+  for (int m = 0; m < s.num_materials(); ++m) {
+    FieldArray f{"vf_" + s.materials()[m].name, "1", 1, std::vector<double>(nc)};
+    for (std::size_t c = 0; c < nc; ++c) f.values[c] = s.volume(m)[c] / v0;
+    g.cell_fields.push_back(std::move(f));
+  }
+  FieldArray rho{"density", "kg/m^3", 1, std::vector<double>(nc, 0.0)};
+  for (int m = 0; m < s.num_materials(); ++m)
+    for (std::size_t c = 0; c < nc; ++c) rho.values[c] += s.mass(m)[c] / v0;
+  g.cell_fields.push_back(std::move(rho));
+  g.cell_fields.push_back({"pressure", "Pa", 1, {s.pressure().begin(), s.pressure().end()}});
+  const std::size_t nn = s.num_nodes();
+  FieldArray vel{"velocity", "m/s", 3, std::vector<double>(3 * nn)};
+  for (std::size_t n = 0; n < nn; ++n)
+    for (int d = 0; d < 3; ++d) vel.values[3 * n + d] = s.velocity(d)[n];
+  g.point_fields.push_back(std::move(vel));
+  fr->grid = std::move(g);
+  return fr;
+}
+
+// Column indices of the history.
+struct Cols {
+  std::size_t t, tn, cyc, dt, p, pn, f, fn, imp, ke, ie, visc, hg, remap, bnd, etot, eerr, mgel,
+      mout, box;
+};
+
+Cols add_columns(History& h, const std::string& gel) {
+  Cols c{};
+  c.t = h.add_column("time", "s");
+  c.tn = h.add_column("t_N", "1");
+  c.cyc = h.add_column("cycle", "1");
+  c.dt = h.add_column("dt", "s");
+  c.p = h.add_column("p_center", "Pa");
+  c.pn = h.add_column("P_N", "1");
+  c.f = h.add_column("wall_force", "N");
+  c.fn = h.add_column("F_N", "1");
+  c.imp = h.add_column("impulse", "N s");
+  c.ke = h.add_column("energy_kinetic", "J");
+  c.ie = h.add_column("energy_internal", "J");
+  c.visc = h.add_column("energy_viscous", "J");
+  c.hg = h.add_column("energy_hourglass", "J");
+  c.remap = h.add_column("energy_remap_ke", "J");
+  c.bnd = h.add_column("energy_boundary", "J");
+  c.etot = h.add_column("energy_total", "J");
+  c.eerr = h.add_column("energy_error_rel", "1");
+  c.mgel = h.add_column("mass_" + gel, "kg");
+  c.mout = h.add_column("mass_outflow", "kg");
+  c.box = h.add_column("active_cells", "1");
+  return c;
+}
+
+struct Runner {
+  const Case& cs;
+  RunObserver& obs;
+  SimulateOptions opt;
+  RigidPlateModel model;
+  std::unique_ptr<euler::EulerSolver> solver;
+  History hist;
+  Cols col{};
+  double rho0 = 0, v0 = 0, area = 0, length = 0, mass_full = 0, e0 = 0;
+  double last_imp = 0, impulse = 0;
+  double peak_force = 0;
+  Clock::time_point start;
+
+  Runner(const Case& c, RunObserver& o, const SimulateOptions& so) : cs(c), obs(o), opt(so) {
+    model = make_rigid_plate_model(c);
+    euler::SolverOptions sopt = opt.solver;
+    sopt.dt_safety = c.run.dt_safety;
+    sopt.dt_min_fraction = c.run.dt_min_fraction;
+    solver = std::make_unique<euler::EulerSolver>(model.grid, model.materials, model.bc, sopt);
+    rho0 = c.projectile.density_kg_m3;
+    v0 = c.projectile.velocity_m_s;
+    length = c.projectile.length_m;
+    area = M_PI * 0.25 * c.projectile.diameter_m * c.projectile.diameter_m;
+    const auto frac = projectile_fractions(c, model.grid, opt.use_mesh);
+    for (std::size_t i = 0; i < frac.size(); ++i)
+      if (frac[i] > 1e-12) solver->set_material(i, 0, std::min(frac[i], 1.0), rho0, 0.0);
+    solver->fill_void();
+    solver->set_velocity_where_mass(0, 0, -v0);
+    solver->initialise();
+    mass_full = solver->total_mass(0) * model.symmetry_factor;
+    e0 = solver->kinetic_energy() + solver->internal_energy();
+    col = add_columns(hist, model.materials[0].name);
+    record();
+  }
+
+  double energy_total() const {
+    const auto& T = solver->totals();
+    return solver->kinetic_energy() + solver->internal_energy() + T.hourglass_work_J +
+           T.boundary_energy_J + T.remap_ke_lost_J;
+  }
+
+  void record() {
+    const auto& s = *solver;
+    const auto& T = s.totals();
+    double p = 0;
+    for (std::size_t c : model.probe_cells) p += s.pressure()[c] + s.viscosity()[c];
+    p /= static_cast<double>(model.probe_cells.size());
+    const double sf = model.symmetry_factor;
+    // z-momentum the plate took (negative: downwards); the force on it is positive down.
+    const double imp = -T.face_impulse_z_N_s[euler::zmin] * sf;
+    const double force = s.last_dt() > 0 ? (imp - last_imp) / s.last_dt() : 0.0;
+    last_imp = imp;
+    impulse = imp;
+    peak_force = std::max(peak_force, force);
+    const double q = 0.5 * rho0 * v0 * v0;
+    const double et = energy_total();
+    const auto lo = s.box_lo(), hi = s.box_hi();
+    hist.append({s.time(),
+                 s.time() * v0 / length,
+                 static_cast<double>(s.cycle()),
+                 s.last_dt(),
+                 p,
+                 p / q,
+                 force,
+                 force / (q * area),
+                 imp,
+                 s.kinetic_energy() * sf,
+                 s.internal_energy() * sf,
+                 T.viscous_work_J * sf,
+                 T.hourglass_work_J * sf,
+                 T.remap_ke_J * sf,
+                 T.boundary_energy_J * sf,
+                 et * sf,
+                 (et - e0) / e0,
+                 s.total_mass(0) * sf,
+                 T.outflow_mass_kg[0] * sf,
+                 static_cast<double>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])});
+  }
+
+  template <class OnFrame>
+  RunResult loop(OnFrame&& on_frame) {
+    RunResult r;
+    const double t_end = opt.end_time_s >= 0 ? opt.end_time_s : cs.run.end_time_s;
+    const double out_dt = cs.run.output_interval_s > 0 ? cs.run.output_interval_s : t_end;
+    double next_out = 0;
+    start = Clock::now();
+    auto emit = [&] {
+      on_frame(*solver);
+      next_out += out_dt;
+    };
+    emit();
+    auto last_progress = Clock::now();
+    const double cells = static_cast<double>(model.grid.num_cells());
+    while (solver->time() < t_end * (1 - 1e-12)) {
+      if (obs.cancel_requested()) {
+        r.cancelled = true;
+        break;
+      }
+      if (cs.run.max_cycles > 0 && solver->cycle() >= cs.run.max_cycles) break;
+      solver->step(std::min(t_end, next_out) - solver->time());
+      record();
+      if (solver->time() >= next_out * (1 - 1e-12)) emit();
+      const auto now = Clock::now();
+      if (now - last_progress > std::chrono::milliseconds(200)) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        Progress pr;
+        pr.time_s = solver->time();
+        pr.end_time_s = t_end;
+        pr.cycle = solver->cycle();
+        pr.dt_s = solver->last_dt();
+        pr.cycles_per_s = wall > 0 ? solver->cycle() / wall : 0;
+        pr.eta_s = solver->time() > 0 ? wall * (t_end - solver->time()) / solver->time() : 0;
+        obs.on_progress(pr);
+      }
+    }
+    r.completed = !r.cancelled && solver->time() >= t_end * (1 - 1e-12);
+    r.cycles = solver->cycle();
+    r.end_time_s = solver->time();
+    r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    r.cell_cycles_per_s = r.wall_s > 0 ? cells * r.cycles / r.wall_s : 0;
+    return r;
+  }
+
+  void fill_summary(RunResult& r, const std::string& status) {
+    Summary& S = r.summary;
+    const RigidPlateMetrics mt = rigid_plate_metrics(hist);
+    const auto& g = model.grid;
+    S.set("case", cs.name);
+    S.set("status", status);
+    S.set("target", std::string("rigid_plate"));
+    S.set("penetrated", false);
+    S.set("time.end_s", solver->time());
+    S.set("cycles", static_cast<long long>(solver->cycle()));
+    S.set("run_time_s", r.wall_s);
+    S.set("threads", static_cast<long long>(omp_get_max_threads()));
+    S.set("throughput.cell_cycles_per_s", r.cell_cycles_per_s);
+    S.set("grid.cells", fmt::format("{} x {} x {}", g.cells[0], g.cells[1], g.cells[2]));
+    S.set("grid.cell_size_m", g.spacing[0]);
+    S.set("grid.symmetry_factor", model.symmetry_factor);
+    S.set("grid.bytes_per_cell",
+          static_cast<double>(solver->memory_bytes()) / static_cast<double>(g.num_cells()));
+    S.set("projectile.mass_kg", mass_full);
+    S.set("projectile.velocity_m_s", v0);
+    S.set("peak.P_N", mt.peak_P_N);
+    S.set("peak.t_N", mt.peak_t_N);
+    S.set("peak.pressure_Pa", mt.peak_P_N * 0.5 * rho0 * v0 * v0);
+    S.set("plateau.P_N", mt.plateau_P_N);
+    S.set("force.peak_N", peak_force);
+    S.set("impulse.N_s", impulse);
+    S.set("impulse.ratio_to_mV0", mt.impulse_ratio);
+    S.set("load_end_t_N", mt.load_end_t_N);
+    S.set("energy.error_rel", mt.energy_error_rel);
+    S.set("energy.hourglass_J", solver->totals().hourglass_work_J * model.symmetry_factor);
+    S.set("energy.initial_J", e0 * model.symmetry_factor);
+    const double m_now = solver->total_mass(0) + solver->totals().outflow_mass_kg[0];
+    S.set("mass.error_rel", std::abs(m_now * model.symmetry_factor - mass_full) / mass_full);
+  }
+};
+
+} // namespace
+
+RigidPlateMetrics rigid_plate_metrics(const History& h) {
+  RigidPlateMetrics m;
+  const auto* tn = h.find("t_N");
+  const auto* pn = h.find("P_N");
+  const auto* fn = h.find("F_N");
+  const auto* imp = h.find("impulse");
+  const auto* ee = h.find("energy_error_rel");
+  if (!tn || !pn || h.rows() == 0) return m;
+  double sum = 0, w = 0;
+  for (std::size_t i = 0; i < h.rows(); ++i) {
+    const double t = tn->values[i], p = pn->values[i];
+    if (p > m.peak_P_N) m.peak_P_N = p, m.peak_t_N = t;
+    if (i > 0 && t >= 0.25 && t <= 0.75) {
+      const double dt = t - tn->values[i - 1];
+      sum += p * dt;
+      w += dt;
+    }
+    if (fn && fn->values[i] > 0.2) m.load_end_t_N = t;
+  }
+  m.plateau_P_N = w > 0 ? sum / w : 0;
+  if (imp) {
+    // impulse / (m V0) = nondimensional impulse / 2 with F_N = F / (0.5 rho V^2 A) integrated
+    // over t_N (the m V0 of the theory: m = rho0 A l).
+    double i_n = 0;
+    for (std::size_t i = 1; i < h.rows(); ++i)
+      i_n += fn->values[i] * (tn->values[i] - tn->values[i - 1]);
+    m.impulse_ratio = 0.5 * i_n;
+  }
+  if (ee) m.energy_error_rel = ee->values.back();
+  return m;
+}
+
+RunResult simulate(const Case& c, RunObserver& obs, const SimulateOptions& opt) {
+  Runner run(c, obs, opt);
+  RunResult r = run.loop([&](const euler::EulerSolver& s) {
+    if (opt.keep_frames) obs.on_frame(make_frame(s));
+  });
+  run.fill_summary(r, r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"));
+  r.history = std::move(run.hist);
+  return r;
+}
+
+RunResult run_case(const Case& c, const fs::path& out_dir, RunObserver& obs) {
+  if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (!fs::is_directory(out_dir))
+    throw io::FileError("cannot create run folder " + out_dir.string() + ": " + ec.message());
+  io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
+  SimulateOptions opt;
+  Runner run(c, obs, opt);
+  if (!c.euler.cells[0] && c.projectile.resolved.viscosity_Pa_s != 0.0)
+    obs.on_log(LogLevel::warning, "gelatin viscosity is not modelled by the Euler solver yet");
+  std::unique_ptr<io::ResultWriter> writer;
+  if (c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
+  RunResult r;
+  try {
+    r = run.loop([&](const euler::EulerSolver& s) {
+      auto fr = make_frame(s);
+      if (writer) writer->write_frame(*fr);
+      io::write_history_csv(out_dir / "histories.csv", run.hist);
+      obs.on_frame(std::move(fr));
+    });
+  } catch (const SolverError& e) {
+    RunResult fail;
+    fail.out_dir = out_dir;
+    fail.cycles = run.solver->cycle();
+    fail.wall_s = std::chrono::duration<double>(Clock::now() - run.start).count();
+    run.fill_summary(fail, "failed");
+    fail.summary.set("error", std::string(e.what()));
+    io::write_history_csv(out_dir / "histories.csv", run.hist);
+    io::write_summary_json(out_dir / "summary.json", fail.summary);
+    obs.on_log(LogLevel::error, e.what());
+    throw;
+  }
+  r.out_dir = out_dir;
+  run.fill_summary(r, r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"));
+  io::write_history_csv(out_dir / "histories.csv", run.hist);
+  io::write_summary_json(out_dir / "summary.json", r.summary);
+  r.history = std::move(run.hist);
+  return r;
+}
+
+} // namespace si::driver
