@@ -238,10 +238,12 @@ void read_output(TableReader& r, OutputConfig& o) {
 void check_symmetry(const Case& c, const toml::table& root, const std::string& file) {
   if (c.euler.symmetry == Symmetry::none) return;
   const toml::node* sym = root.at_path("euler.symmetry").node();
-  const std::string sym_name(to_string(c.euler.symmetry));
+  // Line 0 and "(the default)" when the case did not write the key.
+  const std::string sym_name =
+      std::string(to_string(c.euler.symmetry)) + (sym ? "\"" : "\" (the default)");
   const auto fail = [&](const std::string& why) {
     throw InputError(file, detail::line_of(sym), "euler.symmetry",
-                     fmt::format("symmetry = \"{}\" is not valid here: {}; accepted: \"none\"{}",
+                     fmt::format("symmetry = \"{} is not valid here: {}; accepted: \"none\"{}",
                                  sym_name, why,
                                  c.euler.symmetry == Symmetry::quarter ? " or \"half\" if only "
                                                                          "the x = 0 plane is a "

@@ -188,7 +188,8 @@ TEST(CaseErrors, AsymmetricModelWithSymmetryIsRejected) {
       },
       "bad.toml", 5, "euler.symmetry", {"side impact"});
   expect_input_error([] { parse("[target]\nlayers = 2\nlayer_angles_deg = [0.0, 60.0]\n"); },
-                     "bad.toml", 0, "euler.symmetry", {"60.0 deg is not a multiple of 90"});
+                     "bad.toml", 0, "euler.symmetry",
+                     {"60.0 deg is not a multiple of 90", "\"quarter\" (the default)"});
 }
 
 TEST(CaseErrors, SideImpactOnAPlateIsRejected) {
