@@ -10,6 +10,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <thread>
 
 namespace {
 
@@ -348,6 +349,25 @@ TEST(Target, DispatchesOnKind) {
   const auto m = si::meshing::make_target(c);
   EXPECT_EQ(m.num_elements(), 0u);
   EXPECT_EQ(m.num_nodes(), 0u);
+}
+
+} // namespace
+
+namespace {
+
+// Gmsh's state is global: concurrent callers must be serialised by the session, not corrupt it.
+TEST(GmshSession, ConcurrentBuildersGiveTheSerialResult) {
+  const auto plate = si::meshing::make_plate(plate_cfg(30));
+  const auto ring = si::meshing::make_half_ring(ring_cfg(40, 6));
+  ShellMesh p2, r2;
+  std::thread a([&] { p2 = si::meshing::make_plate(plate_cfg(30)); });
+  std::thread b([&] { r2 = si::meshing::make_half_ring(ring_cfg(40, 6)); });
+  a.join();
+  b.join();
+  EXPECT_EQ(p2.x, plate.x);
+  EXPECT_EQ(p2.quads, plate.quads);
+  EXPECT_EQ(r2.z, ring.z);
+  EXPECT_EQ(r2.quads, ring.quads);
 }
 
 } // namespace
