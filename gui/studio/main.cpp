@@ -1,9 +1,8 @@
 // softimpact-studio: the desktop app. Options make it scriptable (screenshots, demos):
 //   softimpact-studio [--case FILE] [--open RUN_DIR] [--run] [--screenshot PNG] [--synthetic]
 #include "studio/main_window.hpp"
-#include "studio/run_controller.hpp"
-#include "studio/synthetic_run.hpp"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
@@ -28,7 +27,7 @@ int main(int argc, char** argv) {
   cli.process(app);
 
   si::studio::MainWindow w;
-  if (cli.isSet(synth_opt)) w.controller()->set_run_function(si::studio::make_synthetic_run({}));
+  if (cli.isSet(synth_opt)) w.findChild<QAction*>("actionSyntheticRun")->trigger();
   w.show();
   if (cli.isSet(case_opt) && !w.load_case(cli.value(case_opt))) return 2;
   if (cli.isSet(open_opt) && !w.open_result(cli.value(open_opt))) return 2;

@@ -2,12 +2,14 @@
 
 #include "studio/case_form.hpp"
 #include "studio/case_io.hpp"
+#include "studio/case_preview.hpp"
 #include "studio/plot_panel.hpp"
 #include "studio/reactions.hpp"
 #include "studio/render_view.hpp"
 #include "studio/results_panel.hpp"
 #include "studio/run_controller.hpp"
 #include "studio/run_folder.hpp"
+#include "studio/synthetic_run.hpp"
 
 #include <QAction>
 #include <QDockWidget>
@@ -135,6 +137,9 @@ void MainWindow::build_menus() {
   auto* run = make("actionRun", tr("&Run"), QKeySequence(Qt::Key_F5));
   auto* pause = make("actionPause", tr("&Pause"));
   auto* cancel = make("actionCancel", tr("&Cancel"));
+  auto* preview = make("actionPreview", tr("Pre&view case"));
+  auto* synthetic = make("actionSyntheticRun", tr("&Synthetic demo run (no solver)"));
+  synthetic->setCheckable(true);
   auto* quit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
@@ -146,7 +151,9 @@ void MainWindow::build_menus() {
                 new ExportCsvReaction(csv, *this),
                 new RunReaction(run, *this),
                 new PauseReaction(pause, *this),
-                new CancelReaction(cancel, *this)};
+                new CancelReaction(cancel, *this),
+                new PreviewReaction(preview, *this),
+                new SyntheticRunReaction(synthetic, *this)};
 
   auto* file = menuBar()->addMenu(tr("&File"));
   file->setObjectName("menuFile");
@@ -165,8 +172,12 @@ void MainWindow::build_menus() {
   file->addAction(quit);
   auto* run_menu = menuBar()->addMenu(tr("&Run"));
   run_menu->setObjectName("menuRun");
-  for (auto* a : {run, pause, cancel}) run_menu->addAction(a);
+  for (auto* a : {preview, run, pause, cancel}) run_menu->addAction(a);
+  run_menu->addSeparator();
+  run_menu->addAction(synthetic);
   for (auto* a : {open_case, save_case, open_result, compare}) tb->addAction(a);
+  tb->addSeparator();
+  tb->addAction(preview);
   tb->addSeparator();
   for (auto* a : {run, pause, cancel}) tb->addAction(a);
   tb->addSeparator();
@@ -380,6 +391,32 @@ bool MainWindow::export_csv(const QString& path) {
     log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
     return false;
   }
+}
+
+bool MainWindow::preview_case() {
+  if (controller_->running()) return false;
+  QString message;
+  if (!form_->validate(message)) {
+    form_message_->setText(message);
+    return false;
+  }
+  try {
+    const si::Case c = form_->to_case();
+    auto f = std::make_shared<const si::Frame>(case_preview(c));
+    const std::size_t elements = f->shell ? f->shell->quads.size() : 0;
+    results_->set_frames({std::move(f)}, QString::fromStdString(c.name) + tr(" (preview)"));
+    log_message(0, tr("preview: %1 target elements").arg(elements));
+    return true;
+  } catch (const std::exception& e) {
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::use_synthetic_run(bool on) {
+  controller_->set_run_function(on ? make_synthetic_run({}) : default_run_function());
+  log_message(0,
+              on ? tr("runs use the synthetic demo run (no solver)") : tr("runs use the solver"));
 }
 
 } // namespace si::studio

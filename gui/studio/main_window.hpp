@@ -57,6 +57,10 @@ public:
   bool compare_with(const QString& dir);
   bool export_png(const QString& path, int width = 1200, int height = 900);
   bool export_csv(const QString& path);
+  /// Shows the meshed target and the projectile of the form's case (t = 0, nothing run).
+  bool preview_case();
+  /// true: runs use the synthetic run (demo, no solver); false: si::driver::run_case.
+  void use_synthetic_run(bool on);
 
   QStringList recent_files() const;
   std::filesystem::path current_run_dir() const { return run_dir_; }

@@ -80,6 +80,14 @@ void CancelReaction::on_triggered() {
   window_.cancel_run();
 }
 
+void PreviewReaction::on_triggered() {
+  window_.preview_case();
+}
+
+void SyntheticRunReaction::on_triggered() {
+  window_.use_synthetic_run(action_->isChecked());
+}
+
 RecentFilesReaction::RecentFilesReaction(QMenu* menu, MainWindow& window)
     : QObject(menu), menu_(menu), window_(window) {
   connect(&window, &MainWindow::recent_files_changed, this, &RecentFilesReaction::rebuild);

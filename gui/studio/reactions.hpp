@@ -69,6 +69,17 @@ public:
   CancelReaction(QAction* action, MainWindow& window);
   void on_triggered() override;
 };
+class PreviewReaction : public Reaction {
+public:
+  using Reaction::Reaction;
+  void on_triggered() override;
+};
+/// Checkable: synthetic demo run instead of the solver.
+class SyntheticRunReaction : public Reaction {
+public:
+  using Reaction::Reaction;
+  void on_triggered() override;
+};
 /// Fills a menu with the recent case files (QSettings "recentCases").
 class RecentFilesReaction : public QObject {
   Q_OBJECT

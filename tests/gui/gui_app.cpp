@@ -233,3 +233,19 @@ TEST_F(App, MouseRotatesAndComparesTwoRunsSideBySide) {
   EXPECT_EQ(w->plots()->series_points("app_run_200: contact_force_N"), 33);
   EXPECT_EQ(w->plots()->series_points("app_run: contact_force_N"), 33);
 }
+
+TEST_F(App, PreviewShowsTheMeshedTargetBeforeRunning) {
+  ASSERT_TRUE(w->preview_case());
+  EXPECT_EQ(w->results()->frame_count(), 1);
+  const auto f = w->results()->view()->frame();
+  ASSERT_TRUE(f && f->shell);
+  EXPECT_EQ(f->shell->quads.size(), 400u); // plate_154_coarse: 20 x 20 quads
+  EXPECT_FALSE(w->results()->view()->image().isNull());
+}
+
+TEST_F(App, RecentCasesMenuListsTheLoadedCase) {
+  auto* menu = w->findChild<QMenu*>("menuRecent");
+  ASSERT_NE(menu, nullptr);
+  ASSERT_FALSE(menu->actions().isEmpty());
+  EXPECT_TRUE(menu->actions().first()->text().contains("plate_154_coarse.toml"));
+}
