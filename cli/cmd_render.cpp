@@ -1,11 +1,118 @@
+// softimpact render RUN_DIR: damage or displacement fringes on the deformed target with the
+// gelatin's 0.5 volume-fraction surface, off-screen to PNG; starts a private Xvfb with no DISPLAY.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "io/results_reader.hpp"
+#include "render/renderer.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/core.h>
 
 namespace si::cli {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string default_field(const Frame& f) {
+  if (!f.shell) return "";
+  for (const auto& a : f.shell->cell_fields)
+    if (a.name == "damage_mean") return a.name;
+  return f.shell->cell_fields.empty() ? "" : f.shell->cell_fields.front().name;
+}
+
+} // namespace
+
 void add_render_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "not implemented yet");
-  cmd->callback([] { throw si::InputError("", 0, "", "'render' is not implemented yet"); });
+  struct Options {
+    std::string run_dir, field, view = "iso", size = "1600x1200", output, sequence;
+    int frame = -1;
+    double time = -1;
+    int component = -1;
+    bool no_gelatin = false, show_eroded = false;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("render", "PNG of a result frame: fringe on the deformed target, "
+                                           "gelatin surface, colour bar; no display needed");
+  cmd->add_option("RUN_DIR", opt->run_dir, "result folder of a run (holds results.pvd)")
+      ->required();
+  auto* f = cmd->add_option("--frame", opt->frame, "frame index (default: the last)");
+  cmd->add_option("--time", opt->time, "time in s; the nearest frame is drawn")->excludes(f);
+  auto* field_opt =
+      cmd->add_option("--field", opt->field,
+                      "shell cell or point field (default damage_mean); '' for a plain surface");
+  cmd->add_option("--component", opt->component, "vector component (default: magnitude)");
+  cmd->add_option("--view", opt->view, "iso | front | back | section")
+      ->check(CLI::IsMember({"iso", "front", "back", "section"}))
+      ->capture_default_str();
+  cmd->add_option("--size", opt->size, "image size WxH")->capture_default_str();
+  auto* o = cmd->add_option("-o,--output", opt->output,
+                            "PNG file (default RUN_DIR/images/<field>_<view>_NNNN.png)");
+  cmd->add_option("--sequence", opt->sequence, "render every frame into this folder")->excludes(o);
+  cmd->add_flag("--no-gelatin", opt->no_gelatin, "leave out the gelatin surface");
+  cmd->add_flag("--show-eroded", opt->show_eroded, "draw eroded elements too");
+  cmd->callback([opt, field_opt] {
+    const fs::path run(opt->run_dir);
+    const io::ResultReader reader(run);
+    if (reader.frames().empty())
+      throw InputError((run / "results.pvd").string(), 0, "", "results.pvd lists no frame");
+    int w = 0, h = 0;
+    if (std::sscanf(opt->size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64)
+      throw InputError("", 0, "--size",
+                       "expected WxH with both at least 64, got '" + opt->size + "'");
+    const io::RunInfo info = io::read_run_info(run);
+
+    std::vector<std::size_t> which;
+    if (!opt->sequence.empty()) {
+      for (std::size_t i = 0; i < reader.frames().size(); ++i) which.push_back(i);
+    } else if (opt->time >= 0) {
+      which.push_back(reader.nearest(opt->time));
+    } else if (opt->frame >= 0) {
+      if (static_cast<std::size_t>(opt->frame) >= reader.frames().size())
+        throw InputError("", 0, "--frame",
+                         fmt::format("{} is out of range: the run has {} frames (0..{})",
+                                     opt->frame, reader.frames().size(),
+                                     reader.frames().size() - 1));
+      which.push_back(static_cast<std::size_t>(opt->frame));
+    } else {
+      which.push_back(reader.frames().size() - 1);
+    }
+
+    render::SceneOptions scene;
+    scene.view = opt->view == "front"     ? render::View::front
+                 : opt->view == "back"    ? render::View::back
+                 : opt->view == "section" ? render::View::section
+                                          : render::View::iso;
+    scene.component = opt->component;
+    scene.show_gelatin = !opt->no_gelatin;
+    scene.hide_eroded = !opt->show_eroded;
+
+    render::DisplayGuard display; // before any VTK window: VTK aborts without an X server
+    render::OffscreenRenderer renderer(w, h);
+    for (std::size_t i : which) {
+      const Frame frame = reader.load(i);
+      scene.field = field_opt->count() == 0 ? default_field(frame) : opt->field;
+      scene.title = fmt::format("{}   t = {:.3f} ms", info.case_name, frame.time * 1e3);
+      try {
+        renderer.set_frame(frame, scene);
+      } catch (const std::invalid_argument& e) {
+        throw InputError("", 0, "--field", e.what());
+      }
+      fs::path file;
+      if (!opt->sequence.empty())
+        file = fs::path(opt->sequence) / fmt::format("frame_{:04d}.png", i);
+      else if (!opt->output.empty())
+        file = opt->output;
+      else
+        file = run / "images" /
+               fmt::format("{}_{}_{:04d}.png", scene.field.empty() ? "surface" : scene.field,
+                           opt->view, i);
+      if (file.has_parent_path()) fs::create_directories(file.parent_path());
+      renderer.render().save_png(file.string());
+      fmt::print("{}\n", file.string());
+    }
+  });
 }
 
 } // namespace si::cli

@@ -3,6 +3,7 @@
 #include "io/file_util.hpp"
 #include "io/vtk_frame.hpp"
 #include "render/colour_maps.hpp"
+#include "render/detail.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -101,6 +102,28 @@ void Image::save_png(const std::string& path) const {
                                          static_cast<std::size_t>(bytes->GetNumberOfTuples())));
 }
 
+Image detail::grab(vtkRenderWindow* window) {
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGBA();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkImageData* img = grab->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  Image out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgba.resize(static_cast<std::size_t>(out.width) * out.height * 4);
+  const auto* src = static_cast<const std::uint8_t*>(img->GetScalarPointer());
+  const std::size_t row = static_cast<std::size_t>(out.width) * 4;
+  for (int y = 0; y < out.height; ++y)
+    std::copy_n(src + static_cast<std::size_t>(out.height - 1 - y) * row, row,
+                out.rgba.data() + static_cast<std::size_t>(y) * row);
+  return out;
+}
+
 struct OffscreenRenderer::Impl {
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
@@ -128,6 +151,12 @@ struct OffscreenRenderer::Impl {
     renderer->SetBackground(0.98, 0.98, 0.99);  // bottom
     renderer->SetBackground2(0.80, 0.83, 0.89); // top
     renderer->UseFXAAOn();
+    // Depth peeling: the translucent gelatin keeps its colour (the default OIT pass washes it out
+    // under llvmpipe).
+    window->SetAlphaBitPlanes(1);
+    renderer->UseDepthPeelingOn();
+    renderer->SetMaximumNumberOfPeels(6);
+    renderer->SetOcclusionRatio(0.0);
 
     shell_actor->SetMapper(shell_mapper);
     // Ambient + diffuse = 1 with no specular: a face seen head-on shows the map's exact colour.
@@ -337,7 +366,9 @@ struct OffscreenRenderer::Impl {
     cam->SetViewUp(up);
     cam->ParallelProjectionOff();
     renderer->ResetCamera(b);
-    cam->Zoom(view == View::iso ? 1.15 : 1.3);
+    cam->Zoom(view == View::iso ? 1.05 : 1.15);
+    // The oblique view is wider than tall: shift it left, clear of the colour bar.
+    cam->SetWindowCenter(view == View::iso ? 0.16 : 0.0, 0.0);
     renderer->ResetCameraClippingRange();
   }
 
@@ -430,25 +461,7 @@ Image OffscreenRenderer::render() {
   Impl& m = *impl_;
   m.window->Render();
   m.rendered = true;
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(m.window);
-  grab->SetInputBufferTypeToRGBA();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkImageData* img = grab->GetOutput();
-  int dims[3];
-  img->GetDimensions(dims);
-  Image out;
-  out.width = dims[0];
-  out.height = dims[1];
-  out.rgba.resize(static_cast<std::size_t>(out.width) * out.height * 4);
-  const auto* src = static_cast<const std::uint8_t*>(img->GetScalarPointer());
-  const std::size_t row = static_cast<std::size_t>(out.width) * 4;
-  for (int y = 0; y < out.height; ++y)
-    std::copy_n(src + static_cast<std::size_t>(out.height - 1 - y) * row, row,
-                out.rgba.data() + static_cast<std::size_t>(y) * row);
-  return out;
+  return detail::grab(m.window);
 }
 
 std::optional<int> OffscreenRenderer::pick_element(int x, int y) {

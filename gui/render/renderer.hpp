@@ -27,7 +27,7 @@ struct SceneOptions {
   bool hide_eroded = true;
   std::string title;                              ///< e.g. "plate_154  t = 0.50 ms"
   std::optional<std::pair<double, double>> range; ///< fixed colour range; default from data
-  double gelatin_opacity = 0.6; ///< < 1 lets the damage show through the projectile
+  double gelatin_opacity = 0.75; ///< < 1 lets the damage show through the projectile
 };
 
 /// RGBA8 pixels, top row first.

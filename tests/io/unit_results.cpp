@@ -259,3 +259,50 @@ TEST(Results, KilledRunLeavesOnlyCompleteReadableFrames) {
     EXPECT_DOUBLE_EQ(f.time, 1e-5 * i);
   }
 }
+
+// Frame sizes and write times quoted in docs/results.md (10,000-shell plate, 10^6-cell grid).
+// Not a check: run with --gtest_also_run_disabled_tests --gtest_filter='*MeasureFrameSizes*'.
+TEST(Results, DISABLED_MeasureFrameSizes) {
+  const fs::path dir = fresh_dir("measure");
+  Frame smooth;
+  test::PlateSpec ps;
+  ps.n = 100;
+  smooth.shell = test::synthetic_plate(ps);
+  test::GridSpec gs;
+  gs.nx = gs.ny = gs.nz = 100;
+  smooth.grid = test::synthetic_grid(gs);
+  // Worst case for compression: every value random (a real frame lies between the two).
+  Frame noisy = smooth;
+  std::uint64_t state = 12345;
+  auto rnd = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (auto* list : {&noisy.shell->point_fields, &noisy.shell->cell_fields,
+                     &noisy.grid->cell_fields, &noisy.grid->point_fields})
+    for (auto& fa : *list)
+      for (auto& v : fa.values) v = rnd();
+  for (bool compress : {true, false})
+    for (const Frame* f : {&smooth, &noisy}) {
+      io::ResultWriter w(dir, {.compress = compress});
+      io::FrameWriteStats best;
+      best.shell_seconds = best.grid_seconds = 1e9;
+      for (int rep = 0; rep < 3; ++rep) {
+        const auto s = w.write_frame(*f);
+        best.shell_bytes = s.shell_bytes;
+        best.grid_bytes = s.grid_bytes;
+        best.shell_seconds = std::min(best.shell_seconds, s.shell_seconds);
+        best.grid_seconds = std::min(best.grid_seconds, s.grid_seconds);
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      const Frame back = io::ResultReader(dir).load(0);
+      const double read_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%s %s: shell %zu elements %.2f MB %.3f s | grid %zu cells %.2f MB %.3f s | "
+                  "read both %.3f s\n",
+                  compress ? "zlib" : "raw ", f == &smooth ? "smooth" : "random",
+                  f->shell->quads.size(), best.shell_bytes / 1e6, best.shell_seconds,
+                  back.grid->cell_fields[0].values.size(), best.grid_bytes / 1e6, best.grid_seconds,
+                  read_s);
+    }
+}
