@@ -2,6 +2,7 @@
 #include "core/error.hpp"
 #include "meshing/projectile.hpp"
 #include "meshing/quality.hpp"
+#include "support_meshing.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -14,32 +15,7 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-/// Meshing is the slow part: each mesh size is meshed once for all tests.
-const si::VolumeMesh& projectile_mesh(double h) {
-  static std::map<double, si::VolumeMesh> cache;
-  auto it = cache.find(h);
-  if (it == cache.end()) it = cache.emplace(h, si::meshing::make_projectile({}, h)).first;
-  return it->second;
-}
-
-double grid_integral(const std::vector<double>& f, const si::GridSpec& g) {
-  double s = 0;
-  for (double v : f) s += v;
-  return s * g.spacing[0] * g.spacing[1] * g.spacing[2];
-}
-
-/// Cubic cells of size h around the projectile with one cell of margin, origin shifted by
-/// `shift` cells so the cylinder does not line up with the grid.
-si::GridSpec grid_around(const si::ProjectileConfig& p, double h, double shift = 0.37) {
-  si::GridSpec g;
-  const double r = 0.5 * p.diameter_m;
-  g.origin = {p.aim_point_m[0] - r - (1 + shift) * h, p.aim_point_m[1] - r - (1 + shift * 0.7) * h,
-              p.standoff_m - (1 + shift * 0.3) * h};
-  g.spacing = {h, h, h};
-  g.cells = {static_cast<int>(std::ceil(2 * r / h)) + 3, static_cast<int>(std::ceil(2 * r / h)) + 3,
-             static_cast<int>(std::ceil(p.length_m / h)) + 3};
-  return g;
-}
+using namespace si::meshing::test;
 
 TEST(Projectile, CylinderGeometryAndQuality) {
   si::ProjectileConfig p;
@@ -130,29 +106,28 @@ TEST(VolumeFraction, CellsInsideOutsideAndBounds) {
 }
 
 TEST(VolumeFraction, IntegralWithinHalfPercentAt14CellsPerDiameter) {
+  // 14 cells per diameter, tets of the cell size (the Euler set-up's default); the mesh-size
+  // study is verification_volume_fraction.cpp.
   si::ProjectileConfig p;
   const double r = 0.035, l = 0.127, exact = pi * r * r * l;
   const double h = p.diameter_m / 14;
   const auto g = grid_around(p, h);
-  // Tet size = the cell size (what the Euler set-up uses by default) and half of it.
-  for (double mesh_size : {h, 0.5 * h}) {
-    const auto& m = projectile_mesh(mesh_size);
-    const double vmesh = si::meshing::mesh_volume(m);
-    // The inscribed faceted cylinder: below pi r^2 l by well under the 0.5 % budget.
-    EXPECT_LT(vmesh, exact);
-    EXPECT_GT(vmesh / exact, 1 - 3e-3) << mesh_size;
-    double err_prev = 1e9;
-    for (int s : {1, 2, 4, 8}) {
-      const double v = grid_integral(si::meshing::cell_volume_fractions(m, g, s), g);
-      const double err_mesh = std::abs(v - vmesh) / vmesh;
-      std::printf("tets %.2f mm, samples %d^3: integral/(pi r^2 l) - 1 = %+.3e, vs mesh %.3e\n",
-                  1e3 * mesh_size, s, v / exact - 1, err_mesh);
-      if (s >= 4) {
-        EXPECT_NEAR(v / exact, 1.0, 5e-3) << mesh_size << " " << s;
-        EXPECT_LT(err_mesh, err_prev) << s; // sampling converges to the tet mesh's volume
-      }
-      err_prev = err_mesh;
+  const auto& m = projectile_mesh(h);
+  const double vmesh = si::meshing::mesh_volume(m);
+  // The inscribed faceted cylinder: below pi r^2 l, by well under the 0.5 % budget.
+  EXPECT_LT(vmesh, exact);
+  EXPECT_GT(vmesh / exact, 1 - 3e-3);
+  double err_prev = 1e9;
+  for (int s : {1, 2, 4, 8}) {
+    const double v = grid_integral(si::meshing::cell_volume_fractions(m, g, s), g);
+    const double err_mesh = std::abs(v - vmesh) / vmesh;
+    std::printf("samples %d^3: integral/(pi r^2 l) - 1 = %+.3e, vs mesh %.3e\n", s, v / exact - 1,
+                err_mesh);
+    if (s >= 4) {
+      EXPECT_NEAR(v / exact, 1.0, 5e-3) << s;
     }
+    EXPECT_LT(err_mesh, err_prev) << s; // sampling converges to the tet mesh's volume
+    err_prev = err_mesh;
   }
 }
 
