@@ -3,6 +3,7 @@
 // so the CLI can print one line and exit with code 2; solver errors name cell/element, time, cause.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace si {
 
@@ -18,14 +19,16 @@ public:
   const std::string& key() const { return key_; }
 
 private:
+  // append() rather than operator+: GCC 12 reports a false -Wrestrict on chained string '+'.
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
-    std::string s = file.empty() ? std::string("<input>") : file;
-    // append, not operator+(const char*, string&&): GCC 12 warns -Wrestrict (false) at -O2.
+    std::string s;
+    s.append(file.empty() ? std::string_view("<input>") : std::string_view(file));
     if (line > 0) s.append(":").append(std::to_string(line));
     s.append(": ");
     if (!key.empty()) s.append("'").append(key).append("': ");
-    return s.append(message);
+    s.append(message);
+    return s;
   }
   std::string file_;
   int line_;
