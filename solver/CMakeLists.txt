@@ -10,5 +10,6 @@ target_compile_definitions(si_solver PUBLIC SI_RESOURCE_DIR="${SI_RESOURCE_DIR}"
 add_subdirectory(core)
 add_subdirectory(euler)
 add_subdirectory(shell)
+add_subdirectory(coupling)
 
 add_subdirectory(io)

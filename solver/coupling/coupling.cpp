@@ -1,0 +1,325 @@
+#include "coupling/coupling.hpp"
+
+#include "core/error.hpp"
+#include "euler/eos.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace si::coupling {
+
+namespace {
+
+constexpr double kXi[4] = {-1, 1, 1, -1};
+constexpr double kEta[4] = {-1, -1, 1, 1};
+
+inline void shape(double xi, double eta, double N[4]) {
+  for (int a = 0; a < 4; ++a) N[a] = 0.25 * (1 + xi * kXi[a]) * (1 + eta * kEta[a]);
+}
+
+double quad_area(const shell::ShellSolver& s, std::size_t e) {
+  const auto& q = s.quads_[e];
+  const double ax = s.x0_[q[2]] - s.x0_[q[0]], ay = s.y0_[q[2]] - s.y0_[q[0]],
+               az = s.z0_[q[2]] - s.z0_[q[0]];
+  const double bx = s.x0_[q[3]] - s.x0_[q[1]], by = s.y0_[q[3]] - s.y0_[q[1]],
+               bz = s.z0_[q[3]] - s.z0_[q[1]];
+  const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+  return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+}
+
+} // namespace
+
+PenaltyCoupling::PenaltyCoupling(const shell::ShellSolver& shell, const euler::EulerSolver& euler,
+                                 const CouplingOptions& options)
+    : opt_(options) {
+  const GridSpec& g = euler.grid();
+  h_ = g.spacing[0];
+  if (!(h_ > 0) || g.spacing[1] != h_ || g.spacing[2] != h_)
+    throw InputError("", 0, "euler.cell_size_m", "coupling needs cubic Euler cells");
+  if (opt_.fluid_material < 0 || opt_.fluid_material >= euler.num_materials())
+    throw InputError("", 0, "coupling.fluid_material", "no such Euler material");
+  if (!(opt_.vf_threshold > 0 && opt_.vf_threshold < 1))
+    throw InputError("", 0, "coupling.vf_threshold", "must be in (0, 1)");
+  if (!(opt_.stiffness_factor > 0))
+    throw InputError("", 0, "coupling.stiffness_factor", "must be > 0");
+  const auto& mat = euler.materials()[opt_.fluid_material];
+  rho0_ = mat.rho0_kg_m3;
+  // Bulk modulus at the reference state: K = rho0 c0^2 from the EOS.
+  const euler::EosState st = euler::eos_evaluate(mat, rho0_, 0.0);
+  const double K = rho0_ * st.c2;
+  if (!(K > 0)) throw InputError("", 0, "coupling", "fluid has no bulk modulus at rho0");
+  k0_ = opt_.stiffness_factor * K / h_; // per unit area of coupling surface
+
+  const std::size_t ne = shell.num_elements();
+  double amean = 0;
+  for (std::size_t e = 0; e < ne; ++e) amean += quad_area(shell, e);
+  amean /= static_cast<double>(ne);
+  npe_ = opt_.points_per_edge > 0
+             ? opt_.points_per_edge
+             : std::max(2, static_cast<int>(std::ceil(2.0 * std::sqrt(amean) / h_ - 1e-9)));
+  const std::size_t np = ne * static_cast<std::size_t>(npe_ * npe_);
+  pe_.reserve(np), pxi_.reserve(np), peta_.reserve(np), parea_.reserve(np);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const double a = quad_area(shell, e) / (npe_ * npe_);
+    for (int j = 0; j < npe_; ++j)
+      for (int i = 0; i < npe_; ++i) {
+        pe_.push_back(static_cast<std::uint32_t>(e));
+        pxi_.push_back(-1.0 + (2.0 * i + 1.0) / npe_);
+        peta_.push_back(-1.0 + (2.0 * j + 1.0) / npe_);
+        parea_.push_back(a);
+      }
+  }
+  pd_.assign(np, 0.0);
+  pside_.assign(np, 0);
+  js_.assign(3 * shell.num_nodes(), 0.0);
+  fext_added_.assign(3 * shell.num_nodes(), 0.0);
+  du_.assign(3 * euler.num_nodes(), 0.0);
+  touched_flag_.assign(euler.num_nodes(), 0);
+}
+
+void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver& shell, double dt,
+                             double lag_s) {
+  const GridSpec& g = euler.grid();
+  const int nx = g.cells[0], ny = g.cells[1], nz = g.cells[2];
+  const double inv_h = 1.0 / h_, v0 = euler.cell_volume();
+  const auto vf = euler.volume(opt_.fluid_material);
+  const auto nmass = euler.node_mass();
+  const auto ux = euler.velocity(0), uy = euler.velocity(1), uz = euler.velocity(2);
+  const double thr = opt_.vf_threshold;
+  // Nodes this light are zeroed by the Euler solver (round-off debris): they get no impulse.
+  const double light = 1e-8 * rho0_ * v0;
+  auto cell_vf = [&](double x, double y, double z) {
+    const int i = static_cast<int>(std::floor((x - g.origin[0]) * inv_h));
+    const int j = static_cast<int>(std::floor((y - g.origin[1]) * inv_h));
+    const int k = static_cast<int>(std::floor((z - g.origin[2]) * inv_h));
+    if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) return 0.0;
+    return vf[g.index(i, j, k)] / v0;
+  };
+
+  active_ = 0;
+  max_d_ = 0;
+  last_force_ = {0, 0, 0};
+  touched_.clear();
+  const std::size_t np = pe_.size();
+  // Serial over points: the scatter to shared nodes stays in a fixed order (thread-count
+  // independent); the cost is small next to either solver's step.
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::size_t e = pe_[p];
+    if (shell.eroded_[e]) { // eroded elements do not couple
+      pd_[p] = 0, pside_[p] = 0;
+      continue;
+    }
+    const auto& q = shell.quads_[e];
+    double X[4][3], V[4][3];
+    for (int a = 0; a < 4; ++a) {
+      const int n = q[a];
+      V[a][0] = shell.vx_[n], V[a][1] = shell.vy_[n], V[a][2] = shell.vz_[n];
+      X[a][0] = shell.nx_[n] - lag_s * V[a][0];
+      X[a][1] = shell.ny_[n] - lag_s * V[a][1];
+      X[a][2] = shell.nz_[n] - lag_s * V[a][2];
+    }
+    double N[4];
+    shape(pxi_[p], peta_[p], N);
+    double xp[3] = {0, 0, 0}, vp[3] = {0, 0, 0};
+    for (int a = 0; a < 4; ++a)
+      for (int k = 0; k < 3; ++k) xp[k] += N[a] * X[a][k], vp[k] += N[a] * V[a][k];
+    // Element normal from the diagonals (the counter-clockwise order gives +z on the plate).
+    const double d1[3] = {X[2][0] - X[0][0], X[2][1] - X[0][1], X[2][2] - X[0][2]};
+    const double d2[3] = {X[3][0] - X[1][0], X[3][1] - X[1][1], X[3][2] - X[1][2]};
+    double nn[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+                    d1[0] * d2[1] - d1[1] * d2[0]};
+    const double nl = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+    if (!(nl > 0)) continue;
+    for (double& c : nn) c /= nl;
+
+    // Euler cell holding the point and its trilinear weights.
+    const double gx = (xp[0] - g.origin[0]) * inv_h, gy = (xp[1] - g.origin[1]) * inv_h,
+                 gz = (xp[2] - g.origin[2]) * inv_h;
+    const int ci = static_cast<int>(std::floor(gx)), cj = static_cast<int>(std::floor(gy)),
+              ck = static_cast<int>(std::floor(gz));
+    if (ci < 0 || cj < 0 || ck < 0 || ci >= nx || cj >= ny || ck >= nz) {
+      pd_[p] = 0, pside_[p] = 0;
+      continue;
+    }
+    // Gelatin on either face: the cells half a cell away along +-n.
+    const double hh = 0.5 * h_;
+    const double vfp = cell_vf(xp[0] + hh * nn[0], xp[1] + hh * nn[1], xp[2] + hh * nn[2]);
+    const double vfm = cell_vf(xp[0] - hh * nn[0], xp[1] - hh * nn[1], xp[2] - hh * nn[2]);
+    if (std::max(vfp, vfm) < thr) {
+      pd_[p] = 0, pside_[p] = 0;
+      continue;
+    }
+    if (pside_[p] == 0) pside_[p] = vfp >= vfm ? 1 : -1;
+    const double s = pside_[p];
+    const double m[3] = {s * nn[0], s * nn[1], s * nn[2]}; // towards the fluid
+
+    const double fx = gx - ci, fy = gy - cj, fz = gz - ck;
+    std::size_t nodes[8];
+    double w[8], M = 0, uf[3] = {0, 0, 0};
+    for (int c = 0; c < 8; ++c) {
+      const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+      nodes[c] = euler.node_index(ci + di, cj + dj, ck + dk);
+      w[c] = (di ? fx : 1 - fx) * (dj ? fy : 1 - fy) * (dk ? fz : 1 - fz);
+      const double mc = nmass[nodes[c]];
+      const double wm = mc > light ? w[c] * mc : 0.0;
+      M += wm;
+      uf[0] += wm * ux[nodes[c]], uf[1] += wm * uy[nodes[c]], uf[2] += wm * uz[nodes[c]];
+    }
+    if (!(M > 0)) {
+      pd_[p] = 0, pside_[p] = 0;
+      continue;
+    }
+    for (double& c : uf) c /= M;
+    // Approach rate: fluid velocity relative to the shell, into the shell (against m).
+    const double rate = -((uf[0] - vp[0]) * m[0] + (uf[1] - vp[1]) * m[1] + (uf[2] - vp[2]) * m[2]);
+    pd_[p] += rate * dt;
+    if (pd_[p] <= 0) { // separated: forget the side so it is found again on the next contact
+      pd_[p] = 0, pside_[p] = 0;
+      continue;
+    }
+    ++active_;
+    max_d_ = std::max(max_d_, pd_[p]);
+    const double A = parea_[p];
+    const double nc = std::max(1.0, h_ * h_ / A); // points per cell face
+    double k = k0_ * A;
+    if (dt > 0) k = std::min(k, opt_.stability_factor * M / (dt * dt * nc));
+    const double cdamp = 2.0 * opt_.damping_ratio * std::sqrt(k * M / nc);
+    const double F = k * pd_[p] + cdamp * rate;
+    if (!(F > 0)) continue;                                            // no adhesion
+    const double J[3] = {F * dt * m[0], F * dt * m[1], F * dt * m[2]}; // impulse on the fluid
+    for (int c = 0; c < 8; ++c) {
+      const std::size_t n = nodes[c];
+      if (!(nmass[n] > light)) continue;
+      const double a = w[c] / M;
+      du_[3 * n] += a * J[0], du_[3 * n + 1] += a * J[1], du_[3 * n + 2] += a * J[2];
+      if (!touched_flag_[n]) touched_flag_[n] = 1, touched_.push_back(n);
+    }
+    for (int a = 0; a < 4; ++a) {
+      const int n = q[a];
+      for (int k2 = 0; k2 < 3; ++k2) js_[3 * n + k2] -= N[a] * J[k2];
+    }
+    for (int k2 = 0; k2 < 3; ++k2) last_force_[k2] -= J[k2] / dt;
+  }
+
+  // Apply the fluid velocity increments; the kinetic energy they add is the coupling's work.
+  std::sort(touched_.begin(), touched_.end());
+  for (std::size_t n : touched_) {
+    const double u[3] = {ux[n], uy[n], uz[n]};
+    const double un[3] = {u[0] + du_[3 * n], u[1] + du_[3 * n + 1], u[2] + du_[3 * n + 2]};
+    const double mn = nmass[n];
+    totals_.work_on_fluid_J +=
+        0.5 * mn *
+        (un[0] * un[0] + un[1] * un[1] + un[2] * un[2] - u[0] * u[0] - u[1] * u[1] - u[2] * u[2]);
+    for (int k = 0; k < 3; ++k) totals_.impulse_on_fluid_N_s[k] += mn * du_[3 * n + k];
+    euler.set_node_velocity(n, un[0], un[1], un[2]);
+    du_[3 * n] = du_[3 * n + 1] = du_[3 * n + 2] = 0;
+    touched_flag_[n] = 0;
+  }
+}
+
+std::array<double, 3> PenaltyCoupling::pending_impulse() const {
+  std::array<double, 3> s{0, 0, 0};
+  for (std::size_t n = 0; n < js_.size() / 3; ++n)
+    for (int k = 0; k < 3; ++k) s[k] += js_[3 * n + k];
+  return s;
+}
+
+void PenaltyCoupling::hand_over(shell::ShellSolver& shell, double dta) {
+  if (!(dta > 0)) throw SolverError("coupling: non-positive shell step in hand_over");
+  handed_ = {0, 0, 0};
+  const std::size_t nn = shell.num_nodes();
+  for (std::size_t n = 0; n < nn; ++n)
+    for (int k = 0; k < 3; ++k) {
+      const double j = js_[3 * n + k];
+      const double f = j / dta;
+      fext_added_[3 * n + k] = f;
+      shell.fext_[3 * n + k] += f;
+      handed_[k] += j;
+      totals_.impulse_on_shell_N_s[k] += j;
+      js_[3 * n + k] = 0;
+    }
+  last_dta_ = dta;
+}
+
+void PenaltyCoupling::account_shell_work(const shell::ShellSolver& shell,
+                                         std::span<const double> vx_before,
+                                         std::span<const double> vy_before,
+                                         std::span<const double> vz_before) {
+  const std::size_t nn = shell.num_nodes();
+  double w = 0;
+  for (std::size_t n = 0; n < nn; ++n) {
+    const double* f = &fext_added_[3 * n];
+    if (f[0] == 0 && f[1] == 0 && f[2] == 0) continue;
+    w += 0.5 * last_dta_ *
+         (f[0] * (vx_before[n] + shell.vx_[n]) + f[1] * (vy_before[n] + shell.vy_[n]) +
+          f[2] * (vz_before[n] + shell.vz_[n]));
+  }
+  totals_.work_on_shell_J += w;
+  std::fill(fext_added_.begin(), fext_added_.end(), 0.0);
+  handed_ = {0, 0, 0};
+}
+
+// ------------------------------------------------------------------------------ CoupledStepper
+CoupledStepper::CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& shell,
+                               const CouplingOptions& options)
+    : euler_(euler), shell_(shell), opt_(options), coupling_(shell, euler, options) {
+  if (std::abs(euler_.time() - shell_.time()) > 1e-15)
+    throw InputError("", 0, "coupling", "Euler and shell must start at the same time");
+}
+
+void CoupledStepper::step() {
+  const std::size_t nn = shell_.num_nodes();
+  vbx_ = shell_.vx_, vby_ = shell_.vy_, vbz_ = shell_.vz_;
+  const double t0 = shell_.time();
+  const double dts = shell_.step(); // takes the impulse handed over at the end of the last cycle
+  const double dta = 0.5 * (shell_dt_prev_ + dts);
+  coupling_.account_shell_work(shell_, vbx_, vby_, vbz_);
+  for (std::size_t n = 0; n < nn; ++n)
+    for (int k = 0; k < 3; ++k) support_impulse_[k] += shell_.reaction_[3 * n + k] * dta;
+  (void)t0;
+  shell_dt_prev_ = dts;
+
+  // Euler over the same interval: equal sub-steps no larger than its stable step.
+  const double ts = shell_.time();
+  std::array<double, 3> imp{0, 0, 0};
+  int guard = 0;
+  while (ts - euler_.time() > 1e-9 * dts) {
+    const double rem = ts - euler_.time();
+    const double edt = euler_.next_dt();
+    const int nsub = std::max(1, static_cast<int>(std::ceil(rem / edt * (1 - 1e-12))));
+    const double dte = rem / nsub;
+    coupling_.couple(euler_, shell_, dte, ts - euler_.time());
+    euler_.step(dte);
+    const auto& f = coupling_.last_force();
+    for (int k = 0; k < 3; ++k) imp[k] += f[k] * dte;
+    if (++guard > 100000)
+      throw SolverError("coupling: the Euler solver cannot catch up with the shell at t = " +
+                        std::to_string(euler_.time()) + " s");
+  }
+  // Re-align the clocks (round-off of the sub-step sums).
+  euler_.set_time(ts);
+  const double dt_next = opt_.shell_dt_fixed_s > 0 ? opt_.shell_dt_fixed_s : shell_.stable_dt();
+  coupling_.hand_over(shell_, 0.5 * (dts + dt_next));
+  for (int k = 0; k < 3; ++k) force_[k] = imp[k] / dts;
+  last_dt_ = dts;
+  ++cycle_;
+}
+
+std::array<double, 3> CoupledStepper::momentum() const {
+  std::array<double, 3> p = euler_.momentum();
+  const auto& T = euler_.totals();
+  const std::size_t nn = shell_.num_nodes();
+  const auto h = coupling_.pending_impulse();
+  const auto& hf = coupling_.in_fext_impulse();
+  for (std::size_t n = 0; n < nn; ++n) {
+    p[0] += shell_.mass_[n] * shell_.vx_[n];
+    p[1] += shell_.mass_[n] * shell_.vy_[n];
+    p[2] += shell_.mass_[n] * shell_.vz_[n];
+  }
+  for (int k = 0; k < 3; ++k)
+    p[k] += h[k] + hf[k] + T.outflow_momentum_N_s[k] + T.wall_impulse_N_s[k] - support_impulse_[k];
+  return p;
+}
+
+} // namespace si::coupling

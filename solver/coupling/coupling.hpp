@@ -1,0 +1,149 @@
+#pragma once
+// Penalty Lagrange-in-solid coupling (LS-DYNA *CONSTRAINED_LAGRANGE_IN_SOLID, CTYPE 4-like)
+// between the shell mid-surface and the Euler gelatin, and the coupled stepper that advances both
+// solvers with one time step (docs/coupling.md).
+//
+// Coupling points sit on every shell element (n x n per element). At each point the relative
+// normal approach of the fluid towards the shell is integrated in time (penetration d, reset when
+// the fluid separates); a penalty force F = k d + c d' pushes the fluid back and the shell the
+// other way. The fluid part goes to the 8 Euler nodes around the point (trilinear weights, mass
+// weighted so massless nodes get nothing), the shell part to the element's 4 nodes (bilinear
+// weights). Both parts are applied as the same impulse: the momentum exchanged is equal and
+// opposite to round-off. Only the public APIs of the two solvers are used (see the report for the
+// hooks that would make this cheaper).
+#include "euler/euler_solver.hpp"
+#include "shell/shell_solver.hpp"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace si::coupling {
+
+struct CouplingOptions {
+  /// Coupling points per element edge (n x n per element); 0 = automatic:
+  /// max(2, ceil(2 x element size / cell size)), so points are at most half a cell apart.
+  int points_per_edge = 0;
+  /// The gelatin couples at a point when its volume fraction in a cell next to the point (half a
+  /// cell along +-normal) exceeds this.
+  double vf_threshold = 0.3;
+  /// Penalty stiffness k = stiffness_factor x K A_p / h (K = rho0 c0^2 of the fluid, A_p the
+  /// point's area, h the cell size): a fluid column one cell high. Capped for stability (below).
+  double stiffness_factor = 4.0;
+  /// Stability cap k <= stability_factor x M / (dt^2 n_c), M the fluid mass the point sees, n_c
+  /// the number of points per cell face.
+  double stability_factor = 0.5;
+  /// Penalty damping, fraction of critical for k and M.
+  double damping_ratio = 0.1;
+  int fluid_material = 0; ///< Euler material that couples (the gelatin)
+  /// Must match ShellOptions::dt_fixed_s of the shell (> 0: the shell steps with it); the impulse
+  /// handed to the shell is divided by the shell's averaged step, which depends on it.
+  double shell_dt_fixed_s = 0.0;
+};
+
+/// Running totals of the coupling (SI).
+struct CouplingTotals {
+  std::array<double, 3> impulse_on_shell_N_s{0, 0, 0}; ///< sum of impulses handed to the shell
+  std::array<double, 3> impulse_on_fluid_N_s{0, 0, 0}; ///< sum of impulses given to the fluid
+  double work_on_fluid_J = 0; ///< kinetic energy the impulses gave the fluid (exact per kick)
+  double work_on_shell_J = 0; ///< impulse x mean velocity over the shell step that took it
+  /// Energy held or dissipated by the penalty: -(work on fluid + work on shell).
+  double energy_J() const { return -(work_on_fluid_J + work_on_shell_J); }
+};
+
+class PenaltyCoupling {
+public:
+  PenaltyCoupling(const shell::ShellSolver& shell, const euler::EulerSolver& euler,
+                  const CouplingOptions& options = {});
+
+  /// Evaluates the penalty at the Euler's current state, with the shell positions taken back by
+  /// `lag_s` along its (half-step) velocities, x(t) = x - lag v. Gives the fluid the impulse
+  /// F dt now (nodal velocities) and keeps the opposite impulse for the shell (hand_over).
+  void couple(euler::EulerSolver& euler, const shell::ShellSolver& shell, double dt, double lag_s);
+
+  /// Puts the kept shell impulse into the shell's external nodal forces (fext_) for its next
+  /// step, divided by that step's averaged step `dta` = (dt_prev + dt_next) / 2 (central
+  /// difference), so that the momentum it receives is the impulse exactly. Call after
+  /// ShellSolver::step() (which refreshes fext_) and before the next one.
+  void hand_over(shell::ShellSolver& shell, double dta);
+  /// Work of the impulse handed over on the shell, from its velocities before and after the step
+  /// that took it. Call right after that step with the velocities saved before it.
+  void account_shell_work(const shell::ShellSolver& shell, std::span<const double> vx_before,
+                          std::span<const double> vy_before, std::span<const double> vz_before);
+
+  /// Impulse kept for the shell and not yet handed over (momentum in transit), N s.
+  std::array<double, 3> pending_impulse() const;
+  /// Impulse handed over and not yet taken by a shell step.
+  const std::array<double, 3>& in_fext_impulse() const { return handed_; }
+  const CouplingTotals& totals() const { return totals_; }
+  /// Force on the shell of the last couple() call (sum over the points), N.
+  const std::array<double, 3>& last_force() const { return last_force_; }
+  std::size_t num_points() const { return pe_.size(); }
+  std::size_t active_points() const { return active_; }
+  int points_per_edge() const { return npe_; }
+  /// Largest penetration among active points at the last call, m.
+  double max_penetration() const { return max_d_; }
+  double stiffness_N_m() const { return k0_; }
+
+private:
+  CouplingOptions opt_;
+  int npe_ = 2;
+  double h_ = 0, k0_ = 0, rho0_ = 0;
+  // coupling points (structs of arrays)
+  std::vector<std::uint32_t> pe_;  ///< element
+  std::vector<double> pxi_, peta_; ///< parametric position in [-1, 1]^2
+  std::vector<double> parea_;      ///< area, m^2 (initial configuration)
+  std::vector<double> pd_;         ///< accumulated penetration, m
+  std::vector<std::int8_t> pside_; ///< fluid side: +1 along the element normal, -1 against, 0 none
+  // shell impulse per node (3 per node), kept until hand_over
+  std::vector<double> js_;
+  std::vector<double> fext_added_; ///< 3 per node: force put into fext_ by the last hand_over
+  std::vector<double> du_;         ///< 3 per Euler node: velocity increments of one call
+  std::vector<std::size_t> touched_;
+  std::vector<std::uint8_t> touched_flag_;
+  std::array<double, 3> handed_{0, 0, 0}, last_force_{0, 0, 0};
+  CouplingTotals totals_;
+  std::size_t active_ = 0;
+  double max_d_ = 0, last_dta_ = 0;
+};
+
+/// Advances an Euler solver and a shell solver together. One cycle: shell step (taking the
+/// impulse of the previous cycle), Euler step(s) over the same interval with the coupling
+/// evaluated before each (the Euler sub-cycles only when its own step is the smaller one), then
+/// the impulse handed to the shell. Common step = min(Euler next_dt, shell stable_dt) whenever
+/// the shell's is the smaller; otherwise the Euler takes equal sub-steps of its stable size.
+class CoupledStepper {
+public:
+  CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& shell,
+                 const CouplingOptions& options = {});
+  void step();
+  double time() const { return shell_.time(); }
+  long long cycle() const { return cycle_; }
+  double last_dt() const { return last_dt_; }
+  /// Total momentum: Euler nodes + shell nodes + impulse in transit + momentum out through the
+  /// Euler outflow faces - momentum taken by Euler walls - support reactions' impulse.
+  std::array<double, 3> momentum() const;
+  /// Contact force on the shell over the last cycle (impulse / dt), N.
+  const std::array<double, 3>& contact_force() const { return force_; }
+  /// Impulse of the shell supports (reactions) summed over the cycles, N s.
+  const std::array<double, 3>& support_impulse() const { return support_impulse_; }
+  const PenaltyCoupling& coupling() const { return coupling_; }
+  euler::EulerSolver& euler() { return euler_; }
+  shell::ShellSolver& shell() { return shell_; }
+  const euler::EulerSolver& euler() const { return euler_; }
+  const shell::ShellSolver& shell() const { return shell_; }
+
+private:
+  euler::EulerSolver& euler_;
+  shell::ShellSolver& shell_;
+  CouplingOptions opt_;
+  PenaltyCoupling coupling_;
+  long long cycle_ = 0;
+  double last_dt_ = 0, shell_dt_prev_ = 0;
+  std::array<double, 3> force_{0, 0, 0}, support_impulse_{0, 0, 0};
+  std::vector<double> vbx_, vby_, vbz_;
+};
+
+} // namespace si::coupling
