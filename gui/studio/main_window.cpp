@@ -22,6 +22,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -41,6 +42,11 @@ MainWindow::MainWindow(QWidget* parent)
   setObjectName("mainWindow");
   setWindowTitle(tr("SoftImpact Studio"));
   controller_ = new RunController(this);
+  plot_timer_ = new QTimer(this);
+  plot_timer_->setObjectName("plotTimer");
+  plot_timer_->setSingleShot(true);
+  plot_timer_->setInterval(300);
+  connect(plot_timer_, &QTimer::timeout, this, &MainWindow::refresh_plots);
 
   // Centre: results view | plots.
   auto* split = new QSplitter(Qt::Horizontal, this);
@@ -103,7 +109,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(controller_, &RunController::log, this, &MainWindow::log_message);
   connect(controller_, &RunController::frame, this, [this](std::shared_ptr<const si::Frame> f) {
     results_->add_frame(std::move(f));
-    refresh_plots();
+    // Reread histories.csv at most every 0.3 s while frames stream in.
+    if (!plot_timer_->isActive()) plot_timer_->start();
   });
   connect(controller_, &RunController::finished, this, &MainWindow::on_finished);
   connect(controller_, &RunController::paused_changed, this, [this](bool paused) {
@@ -315,6 +322,8 @@ void MainWindow::refresh_plots() {
 }
 
 void MainWindow::on_finished(bool ok, bool cancelled, const QString& error) {
+  plot_timer_->stop();
+  results_->flush();
   refresh_plots();
   finished_ = true;
   if (ok && cancelled) {
@@ -324,6 +333,10 @@ void MainWindow::on_finished(bool ok, bool cancelled, const QString& error) {
         tr("cancelled; partial results in %1").arg(QString::fromStdString(run_dir_.string())));
   } else if (ok) {
     progress_->setValue(1000);
+    // The solver reports progress a few times a second; the last report may predate the end.
+    progress_label_->setText(tr("finished: t = %1 ms, %2 frames")
+                                 .arg(results_->current_time() * 1e3, 0, 'f', 3)
+                                 .arg(results_->frame_count()));
     log_message(0, tr("finished; results in %1").arg(QString::fromStdString(run_dir_.string())));
   } else {
     progress_label_->setText(tr("failed: %1").arg(error));

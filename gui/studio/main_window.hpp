@@ -14,6 +14,7 @@ class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
 class QMenu;
+class QTimer;
 
 namespace si::studio {
 
@@ -87,6 +88,7 @@ private:
   QLabel* progress_label_;
   QLabel* form_message_;
   QLabel* pick_label_;
+  QTimer* plot_timer_;
   PathPrompt prompt_;
   std::filesystem::path runs_root_;
   std::filesystem::path run_dir_;

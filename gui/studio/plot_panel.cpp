@@ -16,6 +16,7 @@ PlotGroup plot_group(const std::string& name, const std::string& unit) {
   auto has = [&](const char* s) { return name.find(s) != std::string::npos; };
   if (name.rfind("time", 0) == 0) return PlotGroup::none;
   if (has("reaction")) return PlotGroup::reaction;
+  if (unit == "1") return PlotGroup::none; // ratios (energy error, t_N): not on the J axis
   if (has("energy") || has("work") || unit == "J") return PlotGroup::energy;
   if (has("force") || unit == "N") return PlotGroup::force;
   return PlotGroup::none;
@@ -41,6 +42,9 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     c.chart = new QChart();
     c.chart->setTitle(tr(titles[i]));
     c.chart->legend()->setAlignment(Qt::AlignBottom);
+    QFont legend_font = c.chart->legend()->font();
+    legend_font.setPointSizeF(legend_font.pointSizeF() * 0.8);
+    c.chart->legend()->setFont(legend_font);
     c.x = new QValueAxis(c.chart);
     c.x->setTitleText(tr("time [ms]"));
     c.y = new QValueAxis(c.chart);
@@ -51,7 +55,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     view->setObjectName(names[i]);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumHeight(150);
-    view->setMinimumWidth(380);
+    view->setMinimumWidth(440);
     layout->addWidget(view);
   }
   clear();
@@ -72,6 +76,7 @@ void PlotPanel::clear() {
     c.ymin = 0;
     c.ymax = 1;
     c.empty = true;
+    c.xmax_ms = 0;
     c.x->setRange(0, 1);
     c.y->setRange(0, 1);
   }
@@ -94,7 +99,10 @@ void PlotPanel::add_history(const si::History& h, const QString& label) {
     auto* s = new QLineSeries();
     const QString name =
         (label.isEmpty() ? QString() : label + ": ") + QString::fromStdString(col.name);
-    s->setName(name);
+    // The legend shows short names; objectName keeps the column name for lookups.
+    QString shown = name;
+    if (g == PlotGroup::energy) shown.replace("energy_", "");
+    s->setName(shown);
     s->setObjectName(name);
     QList<QPointF> pts;
     pts.reserve(static_cast<qsizetype>(col.values.size()));
@@ -117,7 +125,8 @@ void PlotPanel::add_history(const si::History& h, const QString& label) {
     s->attachAxis(c.x);
     s->attachAxis(c.y);
     const double tmax = t->values.empty() ? 1e-3 : t->values.back();
-    c.x->setRange(0, std::max(c.x->max(), tmax * 1e3));
+    c.xmax_ms = std::max(c.xmax_ms, tmax * 1e3);
+    c.x->setRange(0, c.xmax_ms > 0 ? c.xmax_ms : 1.0);
     const double pad = 0.05 * std::max(c.ymax - c.ymin, 1e-30);
     c.y->setRange(c.ymin - pad, c.ymax + pad);
   }
@@ -137,14 +146,14 @@ QStringList PlotPanel::series_names() const {
   QStringList out;
   for (const auto& c : charts_)
     for (auto* s : c.chart->series())
-      if (s != c.cursor) out << s->name();
+      if (s != c.cursor) out << s->objectName();
   return out;
 }
 
 int PlotPanel::series_points(const QString& name) const {
   for (const auto& c : charts_)
     for (auto* s : c.chart->series())
-      if (s != c.cursor && s->name() == name)
+      if (s != c.cursor && s->objectName() == name)
         return static_cast<int>(static_cast<QLineSeries*>(s)->count());
   return -1;
 }

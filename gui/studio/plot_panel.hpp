@@ -40,7 +40,7 @@ private:
     QValueAxis* x = nullptr;
     QValueAxis* y = nullptr;
     QLineSeries* cursor = nullptr;
-    double ymin = 0, ymax = 1;
+    double ymin = 0, ymax = 1, xmax_ms = 0;
     bool empty = true;
   };
   void update_cursor(Chart& c);

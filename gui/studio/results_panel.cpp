@@ -75,6 +75,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("timeSlider");
   slider_->setRange(0, 0);
+  slider_->setMinimumWidth(160);
   time_label_ = new QLabel(tr("t = -"), this);
   time_label_->setObjectName("timeLabel");
   time_label_->setMinimumWidth(110);
@@ -150,6 +151,17 @@ void ResultsPanel::add_frame(std::shared_ptr<const si::Frame> frame) {
   const QSignalBlocker b(slider_);
   slider_->setRange(0, frame_count() - 1);
   if (follow) slider_->setValue(slider_->maximum());
+  // Render once the queued frames are in: a solver faster than the renderer must not make the
+  // event loop fall behind (Cancel would wait behind a queue of renders).
+  if (!render_pending_) {
+    render_pending_ = true;
+    QTimer::singleShot(0, this, [this] { flush(); });
+  }
+}
+
+void ResultsPanel::flush() {
+  if (!render_pending_) return;
+  render_pending_ = false;
   show_current();
 }
 
@@ -225,6 +237,7 @@ si::render::SceneOptions ResultsPanel::scene_options() const {
 }
 
 void ResultsPanel::show_current() {
+  render_pending_ = false;
   const int i = current_index();
   if (i < 0) return;
   const auto& f = frames_[static_cast<std::size_t>(i)];

@@ -37,6 +37,8 @@ public:
   void clear();
   /// Live runs: appends a frame; the view follows when the slider was at the last frame.
   void add_frame(std::shared_ptr<const si::Frame> frame);
+  /// Draws a frame added by add_frame now rather than when the event loop is idle.
+  void flush();
   void set_frames(std::vector<std::shared_ptr<const si::Frame>> frames, const QString& title);
   /// Second run shown beside the first at the nearest time; empty turns compare mode off.
   void set_compare_frames(std::vector<std::shared_ptr<const si::Frame>> frames,
@@ -73,6 +75,7 @@ private:
   RenderView* view_;
   RenderView* compare_view_;
   std::vector<Fringe> fringes_;
+  bool render_pending_ = false;
 };
 
 } // namespace si::studio

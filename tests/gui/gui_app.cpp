@@ -1,5 +1,6 @@
 // The whole window, driven through its actions like a user would: open a case, run it to the
 // end, read the view's pixels and the plots, cancel a run, reject a bad field, export, compare.
+#include "io/history_io.hpp"
 #include "render/colour_maps.hpp"
 #include "render/renderer.hpp"
 #include "studio/case_form.hpp"
@@ -95,25 +96,33 @@ protected:
   }
   bool run_to_end(int timeout_ms = 30000) {
     bool done = false;
+    QObject::connect(w->controller(), &RunController::progress, w.get(),
+                     [this] { progress_text = w->progress_label()->text(); });
     QObject::connect(w.get(), &MainWindow::run_done, w.get(), [&](bool, bool) { done = true; });
     action(*w, "actionRun")->trigger();
     return QTest::qWaitFor([&] { return done; }, timeout_ms);
   }
   std::unique_ptr<MainWindow> w;
+  QString progress_text; ///< the status bar during the run
 };
 
 } // namespace
 
 TEST_F(App, RunsACaseToTheEndAndShowsDamageColours) {
   EXPECT_EQ(w->recent_files().value(0), QString::fromStdString(fs::absolute(kCase).string()));
+  auto* recent = w->findChild<QMenu*>("menuRecent");
+  ASSERT_NE(recent, nullptr);
+  ASSERT_FALSE(recent->actions().isEmpty());
+  EXPECT_TRUE(recent->actions().first()->text().contains("plate_154_coarse.toml"));
   ASSERT_TRUE(run_to_end());
   EXPECT_TRUE(w->run_finished());
   EXPECT_EQ(w->progress_bar()->value(), 1000);
   EXPECT_EQ(w->results()->frame_count(), 9);
   EXPECT_TRUE(action(*w, "actionRun")->isEnabled());
   EXPECT_FALSE(action(*w, "actionCancel")->isEnabled());
-  EXPECT_TRUE(w->progress_label()->text().contains("cycles/s"))
-      << w->progress_label()->text().toStdString();
+  EXPECT_TRUE(progress_text.contains("cycles/s")) << progress_text.toStdString();
+  EXPECT_TRUE(progress_text.contains("ETA")) << progress_text.toStdString();
+  EXPECT_TRUE(w->progress_label()->text().contains("finished"));
 
   // Plots: one point per history row (t = 0 and 8 x 4 cycles).
   const QStringList names = w->plots()->series_names();
@@ -144,7 +153,11 @@ TEST_F(App, RunsACaseToTheEndAndShowsDamageColours) {
 }
 
 TEST_F(App, CancelReturnsControlAndLeavesAReadableFolder) {
-  w->controller()->set_run_function(fast_run(20000)); // 32 cycles x 20 ms: 0.64 s of run
+  // 4 ms = 80 outputs x 4 cycles x 20 ms: 6.4 s if not cancelled, so the cancel lands mid-run
+  // even when the first render (VTK start-up) holds the event loop for a second or two.
+  w->controller()->set_run_function(fast_run(20000));
+  w->case_form()->field("run.end_time_s")->setProperty("value", 4.0);
+  ASSERT_TRUE(w->preview_case()); // warms the renderer up
   bool done = false, cancelled = false;
   QObject::connect(w.get(), &MainWindow::run_done, w.get(), [&](bool, bool c) {
     done = true;
@@ -152,7 +165,9 @@ TEST_F(App, CancelReturnsControlAndLeavesAReadableFolder) {
   });
   action(*w, "actionRun")->trigger();
   EXPECT_TRUE(action(*w, "actionCancel")->isEnabled());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return w->results()->frame_count() >= 2; }, 10000));
+  int arrived = 0;
+  QObject::connect(w->controller(), &RunController::frame, w.get(), [&] { ++arrived; });
+  ASSERT_TRUE(QTest::qWaitFor([&] { return arrived >= 2; }, 10000));
   QElapsedTimer clock;
   clock.start();
   action(*w, "actionCancel")->trigger();
@@ -161,7 +176,7 @@ TEST_F(App, CancelReturnsControlAndLeavesAReadableFolder) {
   EXPECT_TRUE(cancelled);
   EXPECT_TRUE(action(*w, "actionRun")->isEnabled());
   const int frames = w->results()->frame_count();
-  EXPECT_LT(frames, 9);
+  EXPECT_LT(frames, 81);
   const fs::path dir = w->current_run_dir();
   ASSERT_TRUE(w->open_result(QString::fromStdString(dir.string())));
   EXPECT_EQ(w->results()->frame_count(), frames);
@@ -243,9 +258,71 @@ TEST_F(App, PreviewShowsTheMeshedTargetBeforeRunning) {
   EXPECT_FALSE(w->results()->view()->image().isNull());
 }
 
-TEST_F(App, RecentCasesMenuListsTheLoadedCase) {
-  auto* menu = w->findChild<QMenu*>("menuRecent");
-  ASSERT_NE(menu, nullptr);
-  ASSERT_FALSE(menu->actions().isEmpty());
-  EXPECT_TRUE(menu->actions().first()->text().contains("plate_154_coarse.toml"));
+// The real solver (si::driver::run_case) on the shipped coarse rigid-plate case: ~4 s of run.
+class SolverApp : public App {
+protected:
+  void SetUp() override {
+    w = std::make_unique<MainWindow>();
+    w->set_runs_root(kRoot);
+    w->resize(1280, 800);
+    w->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+    ASSERT_TRUE(w->load_case(QString::fromStdString(kRigid.string())));
+  }
+  const fs::path kRigid = fs::path(SI_SOURCE_DIR) / "resources/cases/wilbeck_117_coarse.toml";
+};
+
+/// Pixels where red clearly exceeds green: the pink gelatin (the background is grey-blue).
+int gelatin_pixels(const QImage& im) {
+  int n = 0;
+  for (int y = 0; y < im.height(); ++y)
+    for (int x = 0; x < im.width(); ++x) n += qRed(im.pixel(x, y)) - qGreen(im.pixel(x, y)) > 40;
+  return n;
+}
+
+TEST_F(SolverApp, RunsTheCoarseRigidPlateCaseToTheEnd) {
+  ASSERT_TRUE(run_to_end(120000));
+  EXPECT_TRUE(w->run_finished());
+  // end 1.303 ms, outputs every 0.2171 ms: t = 0 and 6 outputs.
+  EXPECT_EQ(w->results()->frame_count(), 7);
+  EXPECT_NEAR(w->results()->current_time(), 6 * 2.171e-4, 1e-9); // the last output time
+  const auto h = si::io::read_history_csv(w->current_run_dir() / "histories.csv");
+  EXPECT_GT(h.rows(), 10u);
+  EXPECT_EQ(w->plots()->series_points("wall_force"), static_cast<int>(h.rows()));
+  EXPECT_EQ(w->plots()->series_points("energy_kinetic"), static_cast<int>(h.rows()));
+  const QImage im = w->results()->view()->image();
+  const int total = im.width() * im.height();
+  EXPECT_GT(gelatin_pixels(im), total / 50) << "the 0.5 gelatin surface is drawn";
+  w->results()->findChild<QWidget*>("showGelatin")->setProperty("checked", false);
+  EXPECT_LT(gelatin_pixels(w->results()->view()->image()), total / 1000);
+}
+
+TEST_F(SolverApp, CancelStopsTheSolverAndKeepsAReadableFolder) {
+  bool done = false, cancelled = false;
+  QObject::connect(w.get(), &MainWindow::run_done, w.get(), [&](bool, bool c) {
+    done = true;
+    cancelled = c;
+  });
+  // Four times the case's end time (24 outputs, ~10 s of run), so the cancel lands mid-run; frames
+  // written to disk (the shipped case writes none).
+  w->case_form()->field("run.end_time_s")->setProperty("value", 5.212);
+  ASSERT_TRUE(w->preview_case()); // warms the renderer up
+  w->case_form()->field("output.frames")->setProperty("checked", true);
+  int arrived = 0;
+  QObject::connect(w->controller(), &RunController::frame, w.get(), [&] { ++arrived; });
+  action(*w, "actionRun")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return arrived >= 2 || done; }, 60000));
+  ASSERT_FALSE(done) << "the run ended before it could be cancelled";
+  QElapsedTimer clock;
+  clock.start();
+  action(*w, "actionCancel")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return done; }, 10000));
+  // One output interval of this case takes about 0.6 s of wall time on two cores.
+  EXPECT_LT(clock.elapsed(), 2000);
+  EXPECT_TRUE(cancelled);
+  const int frames = w->results()->frame_count();
+  EXPECT_LT(frames, 25);
+  ASSERT_TRUE(w->open_result(QString::fromStdString(w->current_run_dir().string())));
+  EXPECT_EQ(w->results()->frame_count(), frames);
+  EXPECT_GT(w->plots()->series_points("wall_force"), 1);
 }
