@@ -1,1 +1,1 @@
-si_module_tests(shell LIBS si::solver si::io si::meshing)
+si_module_tests(shell LIBS si::solver)

@@ -1,0 +1,243 @@
+#pragma once
+// Belytschko-Lin-Tsay 4-node shell solver: co-rotational element frame, one in-plane point,
+// several through-thickness points with layer angles, stiffness-form hourglass control, lumped
+// mass with scaled rotational inertia, explicit central difference, erosion, fixed / prescribed /
+// spring boundaries and pressure loads. Theory and conventions: docs/shell.md.
+#include "core/case.hpp"
+#include "core/frame.hpp"
+#include "core/history.hpp"
+#include "core/mesh.hpp"
+#include "shell/fabric58.hpp"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace si::shell {
+
+/// Linear elastic orthotropic plane stress in the layer axes (a = 0 deg, b transverse), with
+/// elastic transverse shear. `isotropic()` builds the special case. Optional max-strain erosion.
+struct ElasticMaterial {
+  double density_kg_m3 = 7800.0;
+  double ea = 2.0e11, eb = 2.0e11; ///< Pa
+  double prba = 0.3;               ///< nu_ba (minor, LS-DYNA PRBA); nu_ab = nu_ba Ea / Eb
+  double gab = 2.0e11 / 2.6;       ///< in-plane shear modulus, Pa
+  double gbc = 2.0e11 / 2.6, gca = 2.0e11 / 2.6; ///< transverse shear moduli, Pa
+  double erosion_strain = 0.0; ///< effective strain at which a point fails (0 = never)
+  static ElasticMaterial isotropic(double e_Pa, double nu, double rho_kg_m3);
+};
+
+enum class MaterialKind { elastic, fabric58 };
+
+struct ShellMaterial {
+  MaterialKind kind = MaterialKind::elastic;
+  ElasticMaterial elastic;
+  Fabric58 fabric; ///< card (kind == fabric58)
+};
+
+enum class ThicknessRule {
+  gauss,          ///< Gauss-Legendre points; each takes the angle of the layer it lies in
+  layer_midpoints ///< one point at the middle of each layer, weight = layer thickness
+};
+
+struct ShellSection {
+  double thickness_m = 0.0032;
+  std::vector<double> layer_angles_deg{0.0}; ///< bottom (z = -t/2) to top, from the 0 deg fibre
+  int points = 0;                            ///< through-thickness points; 0 = one per layer
+  ThicknessRule rule = ThicknessRule::gauss;
+  double shear_factor = 5.0 / 6.0; ///< transverse shear correction
+};
+
+/// Belytschko-Tsay hourglass control, stiffness form (LS-DYNA IHQ 4-like); see docs/shell.md.
+struct HourglassParams {
+  double membrane = 0.05; ///< r_m
+  double bending = 0.05;  ///< r_theta
+  double warp = 0.05;     ///< r_w (out-of-plane w mode)
+};
+
+struct ShellOptions {
+  double dt_safety = 0.67;
+  double dt_fixed_s = 0.0;         ///< > 0: use this step instead of the stable one
+  double mass_damping_per_s = 0.0; ///< mass-proportional damping (dynamic relaxation)
+  bool kinetic_damping = false;    ///< zero velocities at each kinetic energy peak
+  double erosion_min_dt_s = 0.0;   ///< erode elements whose step falls below (TSIZE)
+  int threads = 0;                 ///< 0 = OpenMP default
+  int chunk = 64;                  ///< elements per material call
+  /// Meshes with fewer elements (nodes) run their loops on one thread: there the fork and
+  /// barriers cost more than they save. Results are the same either way.
+  int parallel_min = 2048;
+  HourglassParams hourglass;
+};
+
+/// Pressure (or traction per area) on the elements. Positive pressure pushes along -n (n the
+/// element normal of the counter-clockwise node order, +z on the plate): the struck face is +z.
+/// p(t, x) = magnitude * ramp(t) * decay(t) * (|x - c(t)| <= radius or radius == 0),
+/// ramp = min(1, t / rise_time), decay = exp(-max(0, t - rise_time) / decay_time),
+/// c(t) = centre + centre_velocity * t.
+struct PressureLoad {
+  double magnitude_Pa = 0.0;
+  double rise_time_s = 0.0;  ///< 0 = applied at once
+  double decay_time_s = 0.0; ///< 0 = no decay
+  double radius_m = 0.0;     ///< 0 = every element
+  std::array<double, 3> centre_m{0, 0, 0};
+  std::array<double, 3> centre_velocity_m_s{0, 0, 0};
+  bool follower = true;                      ///< along -n; false: along `direction`
+  std::array<double, 3> direction{0, 0, -1}; ///< fixed global direction (traction per area)
+};
+
+/// Degree-of-freedom bits: translations x y z, rotations x y z.
+enum Dof : unsigned { dof_x = 1, dof_y = 2, dof_z = 4, dof_rx = 8, dof_ry = 16, dof_rz = 32 };
+inline constexpr unsigned dof_translations = 7u, dof_rotations = 56u, dof_all = 63u;
+
+struct Energies {
+  double kinetic = 0, internal = 0, hourglass = 0, eroded = 0, spring = 0, damping = 0;
+  double external_work = 0; ///< loads + prescribed-motion reactions
+  double initial_kinetic = 0;
+  double total() const { return kinetic + internal + hourglass + eroded + spring + damping; }
+  /// energy balance error: total - (initial kinetic + external work)
+  double error() const { return total() - initial_kinetic - external_work; }
+};
+
+class ShellSolver {
+public:
+  ShellSolver(const ShellMesh& mesh, const ShellSection& section, const ShellMaterial& material,
+              const ShellOptions& options = {});
+
+  // --- boundaries and loads (before the first step) ---
+  /// Fixes the DOFs in `mask` of `nodes`; their reactions are summed under `name`.
+  void fix(const std::string& name, std::span<const int> nodes, unsigned mask);
+  /// Prescribes velocities (m/s, rad/s; 6 values, used where `mask` is set) times a
+  /// piecewise-linear factor curve of (time s, factor) points (empty = factor 1; held constant
+  /// beyond its ends).
+  void prescribe_velocity(const std::string& name, std::span<const int> nodes, unsigned mask,
+                          std::array<double, 6> value,
+                          std::vector<std::pair<double, double>> curve = {});
+  /// Elastic-perfectly-plastic springs to ground, per node (SpringConfig: "inplane" or "xyz").
+  void add_springs(const std::string& name, std::span<const int> nodes, const SpringConfig& cfg);
+  void add_pressure(const PressureLoad& load);
+  /// Constant nodal force, N (e.g. the pinching loads of a test), ramped over `rise_time_s`.
+  void add_nodal_force(int node, std::array<double, 3> force_N, double rise_time_s = 0.0);
+  /// Initial velocity of every node (translations and rotations).
+  void set_velocity(std::span<const double> vx, std::span<const double> vy,
+                    std::span<const double> vz);
+
+  // --- time loop ---
+  double step(); ///< one central-difference cycle; returns the step taken, s
+  void run_until(double t_end_s, long long max_cycles = 0);
+
+  // --- results ---
+  double time() const { return time_; }
+  long long cycle() const { return cycle_; }
+  double stable_dt() const { return dt_next_; }
+  Energies energies() const;
+  std::size_t eroded_count() const;
+  std::size_t num_nodes() const { return nx_.size(); }
+  std::size_t num_elements() const { return quads_.size(); }
+  int points_per_element() const { return npt_; }
+  /// Bytes held by the node, element and point arrays (material history included).
+  std::size_t memory_bytes() const;
+
+  /// History columns: time, dt, energies, eroded count, reactions (Fx, Fy, Fz) per named set.
+  void add_history_columns(History& h) const;
+  void record_history(History& h) const;
+  /// Fills a frame: positions, connectivity, eroded flags, point and cell fields (docs/shell.md).
+  void fill_frame(ShellFrame& f) const;
+
+  /// Element pass at the current positions and velocities: strains advance by dt, forces,
+  /// energies and critical steps are refreshed (the time loop calls it; tests may too).
+  void compute_forces(double dt);
+
+  /// Sum of the reaction forces (exerted by the supports/springs on the structure) of a set.
+  std::array<double, 3> set_reaction(const std::string& name) const;
+
+  // --- state (structs of arrays; read by tests and the coupling) ---
+  std::vector<double> nx_, ny_, nz_;   ///< current positions
+  std::vector<double> x0_, y0_, z0_;   ///< initial positions
+  std::vector<double> vx_, vy_, vz_;   ///< velocities (half step)
+  std::vector<double> wx_, wy_, wz_;   ///< angular velocities (half step)
+  std::vector<double> mass_, inertia_; ///< lumped translational mass, rotational inertia
+  std::vector<double> fint_;           ///< 6 per node: internal + hourglass forces/moments
+  std::vector<double> fext_;           ///< 3 per node: external loads (pressure)
+  std::vector<double> fspr_;           ///< 3 per node: spring forces on the node
+  std::vector<double> reaction_;       ///< 3 per node: support + spring forces on the node
+
+  std::vector<std::array<int, 4>> quads_;
+  std::vector<double> cos2f_, sin2f_;     ///< element 0-deg fibre angle from the local e1 (2 phi)
+  std::vector<double> efor_;              ///< 24 per element: global nodal forces (internal)
+  std::vector<double> eext_;              ///< 12 per element: nodal pressure forces
+  std::vector<double> res_;               ///< 8 per element: Nxx Nyy Nxy Mxx Myy Mxy Qx Qy
+  std::vector<double> hgq_;               ///< 5 per element: hourglass generalised forces
+  std::vector<double> gam_;               ///< 2 per element: transverse shear strains
+  std::vector<double> eint_, ehg_, wext_; ///< per element energies, J
+  std::vector<double> dte_;               ///< per element critical step, s
+  std::vector<std::uint8_t> eroded_;
+  std::vector<double> pstrain_;       ///< 3 per point: exx eyy gxy in the element frame
+  std::vector<std::uint8_t> pfailed_; ///< elastic material: point failed
+  Fabric58State fabric_state_;
+
+  // Through-thickness rule (zeta in [-1, 1], weights sum to 2) and layer angles per point.
+  std::vector<double> zeta_, weight_, cos2a_, sin2a_;
+
+private:
+  struct FixSet {
+    std::string name;
+    std::vector<int> nodes;
+    unsigned mask;
+    std::array<double, 6> value;
+    std::vector<std::pair<double, double>> curve;
+  };
+  struct Spring {
+    int node;
+    double dx, dy, dz; ///< unit direction
+    double k, fy;
+    double plastic = 0; ///< plastic slip along the direction, m
+    double force = 0;   ///< current force along d on the node (negative = resisting)
+  };
+  struct SpringSet {
+    std::string name;
+    std::size_t first, count;
+  };
+
+  void update_springs();
+  double kinetic_energy(bool synchronised) const;
+  std::vector<std::string> reaction_set_names() const; ///< fixed and spring sets, sorted
+
+  ShellSection section_;
+  ShellMaterial material_;
+  ShellOptions options_;
+  Fabric58Model fabric_model_;
+  int npt_ = 1;
+  double wave_speed_ = 0, shear_g13_ = 0, shear_g23_ = 0, e_max_ = 0, g_max_ = 0;
+  std::vector<int> node_ptr_, node_slot_; ///< node -> (element * 4 + corner) adjacency (CSR)
+  std::vector<FixSet> fixes_;
+  std::vector<unsigned> dof_mask_; ///< per node: constrained DOFs
+  std::vector<Spring> springs_;
+  std::vector<SpringSet> spring_sets_;
+  std::vector<PressureLoad> pressures_;
+  struct NodalForce {
+    int node;
+    std::array<double, 3> f;
+    double rise;
+  };
+  std::vector<NodalForce> nodal_forces_;
+  void apply_nodal_forces();
+  double time_ = 0, dt_prev_ = 0, dt_next_ = 0;
+  long long cycle_ = 0;
+  double kinetic_prev_ = 0;
+  Energies acc_; ///< accumulated: spring, damping, external work (bc part), initial kinetic
+  bool started_ = false;
+  std::vector<int> fixed_nodes_; ///< nodes with any constrained DOF (reaction bookkeeping)
+};
+
+/// Gauss-Legendre points and weights on [-1, 1].
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w);
+
+/// Structured quad mesh of a rectangle [x0, x0+lx] x [y0, y0+ly] in z = 0 with node sets
+/// "edge_xmin", "edge_xmax", "edge_ymin", "edge_ymax", "edge_all"; fibre along +x.
+ShellMesh structured_rectangle(double x0, double y0, double lx, double ly, int nx, int ny);
+
+} // namespace si::shell

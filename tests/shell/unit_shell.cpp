@@ -1,0 +1,270 @@
+// Unit tests of the Belytschko-Tsay shell: invariants (rigid motion, objectivity), the critical
+// step formula, mass lumping, energy consistency of the forces, determinism over threads.
+#include "shell/shell_solver.hpp"
+#include "support_shell.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <gtest/gtest.h>
+#include <numbers>
+#include <random>
+
+using namespace si;
+using namespace si::shell;
+
+namespace {
+
+ShellMaterial steel() {
+  return test::isotropic(2.0e11, 0.3, 7800.0);
+}
+ShellSection section(double h, int points) {
+  return test::single_layer(h, points);
+}
+
+/// Rotation matrix about a unit axis.
+std::array<double, 9> rotation(std::array<double, 3> a, double angle) {
+  const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  for (double& c : a) c /= n;
+  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
+  return {t * a[0] * a[0] + c,        t * a[0] * a[1] - s * a[2], t * a[0] * a[2] + s * a[1],
+          t * a[0] * a[1] + s * a[2], t * a[1] * a[1] + c,        t * a[1] * a[2] - s * a[0],
+          t * a[0] * a[2] - s * a[1], t * a[1] * a[2] + s * a[0], t * a[2] * a[2] + c};
+}
+
+/// A curved, distorted 3 x 3 patch (part of a cylinder, nodes jittered).
+ShellMesh curved_patch() {
+  ShellMesh m = test::roof_mesh(0.5, 0.3, 30.0, 3, 3);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  for (std::size_t n = 0; n < m.num_nodes(); ++n) m.x[n] += u(rng), m.y[n] += u(rng);
+  return m;
+}
+
+} // namespace
+
+TEST(ShellUnit, GaussLegendreIntegratesPolynomials) {
+  for (int n = 1; n <= 8; ++n) {
+    std::vector<double> x, w;
+    gauss_legendre(n, x, w);
+    for (int p = 0; p <= 2 * n - 1; ++p) {
+      double s = 0;
+      for (int i = 0; i < n; ++i) s += w[i] * std::pow(x[i], p);
+      const double exact = (p % 2) ? 0.0 : 2.0 / (p + 1);
+      EXPECT_NEAR(s, exact, 1e-13) << "n=" << n << " p=" << p;
+    }
+  }
+}
+
+TEST(ShellUnit, CriticalStepFormula) {
+  // One a x b element: dt = safety * (A / longest side) / c, c = sqrt(E / (rho (1 - nu^2))).
+  const double a = 0.02, b = 0.05;
+  ShellMesh mesh = structured_rectangle(0, 0, a, b, 1, 1);
+  ShellOptions opt;
+  opt.dt_safety = 0.67;
+  ShellSolver s(mesh, section(0.001, 2), steel(), opt);
+  const double c = std::sqrt(2.0e11 / (7800.0 * (1 - 0.09)));
+  EXPECT_NEAR(s.dte_[0], (a * b / b) / c, 1e-15);
+  EXPECT_NEAR(s.stable_dt(), 0.67 * a / c, 1e-15);
+}
+
+TEST(ShellUnit, LumpedMassAndInertia) {
+  ShellMesh mesh = structured_rectangle(0, 0, 0.3, 0.2, 6, 4);
+  const double h = 0.004;
+  ShellSolver s(mesh, section(h, 2), steel(), {});
+  double m = 0, I = 0;
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) m += s.mass_[n], I += s.inertia_[n];
+  EXPECT_NEAR(m, 7800.0 * h * 0.06, 1e-12 * m);
+  const double A = 0.05 * 0.05; // element area
+  EXPECT_NEAR(I, m * std::max(h * h / 12, A / 8), 1e-12 * I);
+}
+
+TEST(ShellUnit, RigidBodyVelocityGivesNoStrainOrForce) {
+  ShellMesh mesh = curved_patch();
+  ShellSolver s(mesh, section(0.002, 3), steel(), {});
+  const std::array<double, 3> w{0.3, -1.2, 0.7}, v0{2.0, -1.0, 0.5};
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    const double r[3] = {s.nx_[n], s.ny_[n], s.nz_[n]};
+    s.vx_[n] = v0[0] + w[1] * r[2] - w[2] * r[1];
+    s.vy_[n] = v0[1] + w[2] * r[0] - w[0] * r[2];
+    s.vz_[n] = v0[2] + w[0] * r[1] - w[1] * r[0];
+    s.wx_[n] = w[0], s.wy_[n] = w[1], s.wz_[n] = w[2];
+  }
+  s.compute_forces(1e-4);
+  double emax = 0, fmax = 0, hmax = 0;
+  for (double e : s.pstrain_) emax = std::max(emax, std::abs(e));
+  for (double f : s.fint_) fmax = std::max(fmax, std::abs(f));
+  for (double q : s.hgq_) hmax = std::max(hmax, std::abs(q));
+  for (double g : s.gam_) emax = std::max(emax, std::abs(g));
+  EXPECT_LT(emax, 1e-17);
+  EXPECT_LT(fmax, 1e-5); // N; a strain of 1e-4 would give ~1e4 N here
+  EXPECT_LT(hmax, 1e-5);
+}
+
+TEST(ShellUnit, FiniteRotationRotatesForces) {
+  // Objectivity: strain a patch, rotate every node by a finite rotation, the stored co-rotational
+  // state must give the rotated nodal forces.
+  ShellMesh mesh = curved_patch();
+  ShellSolver s(mesh, section(0.002, 3), steel(), {});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    s.vx_[n] = u(rng), s.vy_[n] = u(rng), s.vz_[n] = u(rng);
+    s.wx_[n] = 20 * u(rng), s.wy_[n] = 20 * u(rng), s.wz_[n] = 20 * u(rng);
+  }
+  s.compute_forces(1e-5);
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    s.vx_[n] = s.vy_[n] = s.vz_[n] = s.wx_[n] = s.wy_[n] = s.wz_[n] = 0.0;
+  }
+  s.compute_forces(0.0);
+  const std::vector<double> f0 = s.fint_;
+  const auto R = rotation({1.0, 2.0, -0.5}, 0.9);
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    const double r[3] = {s.nx_[n], s.ny_[n], s.nz_[n]};
+    s.nx_[n] = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
+    s.ny_[n] = R[3] * r[0] + R[4] * r[1] + R[5] * r[2];
+    s.nz_[n] = R[6] * r[0] + R[7] * r[1] + R[8] * r[2];
+  }
+  s.compute_forces(0.0);
+  double fscale = 0, err = 0;
+  for (std::size_t n = 0; n < s.num_nodes(); ++n)
+    for (int part = 0; part < 2; ++part) {
+      const double* a = &f0[6 * n + 3 * part];
+      for (int i = 0; i < 3; ++i) {
+        const double rf = R[3 * i] * a[0] + R[3 * i + 1] * a[1] + R[3 * i + 2] * a[2];
+        err = std::max(err, std::abs(rf - s.fint_[6 * n + 3 * part + i]));
+        fscale = std::max(fscale, std::abs(a[i]));
+      }
+    }
+  ASSERT_GT(fscale, 1.0);
+  EXPECT_LT(err, 1e-10 * fscale);
+}
+
+TEST(ShellUnit, InternalEnergyMatchesStrainEnergy) {
+  // Forces and energy are consistent: the work of the nodal forces (trapezoid of f.v) over a
+  // linear ramp of a random smooth deformation equals 1/2 integral of sigma:eps (+ hourglass).
+  ShellMesh mesh = structured_rectangle(0, 0, 0.2, 0.1, 4, 2);
+  const double h = 0.002, E = 2.0e11, nu = 0.3;
+  ShellOptions opt;
+  opt.hourglass = {0.0, 0.0, 0.0}; // pure element energy
+  ShellSolver s(mesh, section(h, 3), steel(), opt);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  std::vector<double> v(6 * s.num_nodes());
+  for (double& x : v) x = u(rng);
+  const double dt = 1e-7;
+  for (int it = 0; it < 10; ++it) {
+    for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+      s.vx_[n] = v[6 * n], s.vy_[n] = v[6 * n + 1], s.vz_[n] = v[6 * n + 2];
+      s.wx_[n] = 10 * v[6 * n + 3], s.wy_[n] = 10 * v[6 * n + 4], s.wz_[n] = 10 * v[6 * n + 5];
+    }
+    s.compute_forces(dt);
+    for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+      s.nx_[n] += dt * s.vx_[n], s.ny_[n] += dt * s.vy_[n], s.nz_[n] += dt * s.vz_[n];
+    }
+  }
+  double work = 0, strain_energy = 0;
+  const double q = E / (1 - nu * nu), G = E / (2 * (1 + nu));
+  std::vector<double> z, w;
+  gauss_legendre(3, z, w);
+  for (std::size_t e = 0; e < s.num_elements(); ++e) {
+    work += s.eint_[e];
+    double ue = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double* p = &s.pstrain_[3 * (3 * e + k)];
+      const double sxx = q * (p[0] + nu * p[1]), syy = q * (p[1] + nu * p[0]), txy = G * p[2];
+      ue += 0.5 * w[k] * 0.5 * h * (sxx * p[0] + syy * p[1] + txy * p[2]);
+    }
+    const double g2 = s.gam_[2 * e] * s.gam_[2 * e] + s.gam_[2 * e + 1] * s.gam_[2 * e + 1];
+    ue += 0.5 * 5.0 / 6.0 * G * h * g2;
+    strain_energy += ue * 0.05 * 0.05;
+  }
+  ASSERT_GT(strain_energy, 0.0);
+  EXPECT_NEAR(work / strain_energy, 1.0, 1e-4);
+}
+
+TEST(ShellUnit, ErodesElementsBelowMinimumStep) {
+  // Two elements, one 10x smaller: with TSIZE between their steps only the small one erodes.
+  ShellMesh mesh;
+  mesh.x = {0, 0.1, 0.1, 0, 0.11, 0.11};
+  mesh.y = {0, 0, 0.1, 0.1, 0, 0.1};
+  mesh.z.assign(6, 0.0);
+  mesh.quads = {{0, 1, 2, 3}, {1, 4, 5, 2}};
+  const double c = std::sqrt(2.0e11 / (7800.0 * 0.91));
+  ShellOptions opt;
+  opt.erosion_min_dt_s = 0.05 / c;
+  ShellSolver s(mesh, section(0.001, 2), steel(), opt);
+  EXPECT_EQ(s.eroded_[0], 0);
+  EXPECT_EQ(s.eroded_[1], 1);
+  EXPECT_NEAR(s.stable_dt(), opt.dt_safety * 0.1 / c, 1e-15);
+}
+
+TEST(ShellUnit, InplaceSpringsAreNormalToTheEdge) {
+  ShellMesh mesh = structured_rectangle(0, 0, 0.2, 0.1, 4, 2);
+  ShellSolver s(mesh, section(0.001, 2), steel(), {});
+  SpringConfig cfg;
+  s.add_springs("left", mesh.find_set("edge_xmin")->nodes, cfg);
+  // Pull the left edge by a known amount: each spring's force is -k u along x, none along y.
+  for (int n : mesh.find_set("edge_xmin")->nodes) s.nx_[n] -= 1e-5;
+  s.step();
+  const auto r = s.set_reaction("left");
+  EXPECT_GT(r[0], 0.0);
+  EXPECT_NEAR(r[1], 0.0, 1e-9 * r[0]);
+}
+
+TEST(ShellUnit, BitwiseIdenticalForOneAndTwoThreads) {
+  auto run = [](int threads) {
+    ShellMesh mesh = structured_rectangle(-0.1, -0.1, 0.2, 0.2, 16, 16);
+    ShellMaterial mat;
+    mat.kind = MaterialKind::fabric58;
+    ShellSection sec;
+    sec.thickness_m = 0.0032;
+    sec.layer_angles_deg = {0, 60, -60, 0, 60, -60};
+    ShellOptions opt;
+    opt.threads = threads;
+    opt.chunk = 16;
+    opt.parallel_min = 0; // parallel loops even on this small mesh
+    ShellSolver s(mesh, sec, mat, opt);
+    s.fix("edges", mesh.find_set("edge_all")->nodes, dof_all);
+    PressureLoad p;
+    p.magnitude_Pa = 2.0e7;
+    p.radius_m = 0.04;
+    p.rise_time_s = 2e-5;
+    p.decay_time_s = 1e-4;
+    s.add_pressure(p);
+    for (int i = 0; i < 300; ++i) s.step();
+    return s;
+  };
+  const ShellSolver a = run(1), b = run(2);
+  ASSERT_EQ(a.nz_.size(), b.nz_.size());
+  EXPECT_EQ(std::memcmp(a.nz_.data(), b.nz_.data(), a.nz_.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.nx_.data(), b.nx_.data(), a.nx_.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.fint_.data(), b.fint_.data(), a.fint_.size() * sizeof(double)), 0);
+  EXPECT_EQ(a.energies().internal, b.energies().internal);
+  double dmax = 0;
+  for (double w : a.fabric_state_.wa) dmax = std::max(dmax, w);
+  EXPECT_GT(dmax, 0.0); // the load damages the plate: the damage path is covered
+}
+
+TEST(ShellUnit, FrameHasTheDocumentedFields) {
+  ShellMesh mesh = structured_rectangle(0, 0, 0.2, 0.1, 4, 2);
+  ShellSolver s(mesh, section(0.001, 2), steel(), {});
+  ShellFrame f;
+  s.fill_frame(f);
+  EXPECT_EQ(f.quads.size(), 8u);
+  EXPECT_EQ(f.eroded.size(), 8u);
+  auto has = [](const std::vector<FieldArray>& v, const char* n) {
+    for (const auto& a : v)
+      if (a.name == n) return true;
+    return false;
+  };
+  for (const char* n : {"displacement", "velocity"}) EXPECT_TRUE(has(f.point_fields, n)) << n;
+  for (const char* n : {"damage_a", "damage_b", "damage_s", "damage_mean", "damage_a_ip1",
+                        "failed_layers", "eroded", "N_xx", "M_xy", "Q_y"})
+    EXPECT_TRUE(has(f.cell_fields, n)) << n;
+  History h;
+  s.fix("left", mesh.find_set("edge_xmin")->nodes, dof_all);
+  s.add_history_columns(h);
+  s.record_history(h);
+  EXPECT_NE(h.find("reaction_left_Fx"), nullptr);
+  EXPECT_NE(h.find("energy_error"), nullptr);
+}
