@@ -345,7 +345,9 @@ RigidPlateMetrics rigid_plate_metrics(const History& h) {
 }
 
 RunResult simulate(const Case& c, RunObserver& obs, const SimulateOptions& opt) {
+  const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
   Runner run(c, obs, opt);
+  omp_set_num_threads(threads);
   RunResult r = run.loop([&](const euler::EulerSolver& s) {
     if (opt.keep_frames) obs.on_frame(make_frame(s));
   });
@@ -362,7 +364,9 @@ RunResult run_case(const Case& c, const fs::path& out_dir, RunObserver& obs) {
     throw io::FileError("cannot create run folder " + out_dir.string() + ": " + ec.message());
   io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
   SimulateOptions opt;
+  const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
   Runner run(c, obs, opt);
+  omp_set_num_threads(threads); // Gmsh (meshing) may have changed the OpenMP thread count
   if (!c.euler.cells[0] && c.projectile.resolved.viscosity_Pa_s != 0.0)
     obs.on_log(LogLevel::warning, "gelatin viscosity is not modelled by the Euler solver yet");
   std::unique_ptr<io::ResultWriter> writer;
