@@ -1,0 +1,454 @@
+#include "driver/coupled_run.hpp"
+
+#include "core/error.hpp"
+#include "coupling/coupling.hpp"
+#include "io/case_file.hpp"
+#include "io/file_util.hpp"
+#include "io/history_io.hpp"
+#include "io/results_writer.hpp"
+#include "meshing/targets.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/core.h>
+#include <limits>
+#include <memory>
+#include <omp.h>
+
+namespace fs = std::filesystem;
+
+namespace si::driver {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Euler grid around the projectile and the impact region (symmetry none: the shell is whole).
+/// z = 0 (the impact point) is a node plane, so the flat plate starts on grid nodes.
+GridSpec coupled_grid(const Case& c) {
+  const EulerConfig& e = c.euler;
+  const double h = e.cell_size_m;
+  if (!(h > 0) || h > 0.05)
+    throw InputError(c.source_file, 0, "euler.cell_size_m", "must be in (0, 0.05] m");
+  const double R = 0.5 * c.projectile.diameter_m;
+  const int nlat = static_cast<int>(std::ceil((R + e.lateral_margin_m) / h - 1e-9));
+  const int nback = std::max(2, static_cast<int>(std::ceil(e.back_margin_m / h - 1e-9)));
+  const double top = c.projectile.standoff_m + c.projectile.length_m + e.front_margin_m;
+  const int nup = static_cast<int>(std::ceil(top / h - 1e-9));
+  GridSpec g;
+  g.spacing = {h, h, h};
+  g.cells = {2 * nlat, 2 * nlat, nback + nup};
+  for (int d = 0; d < 3; ++d)
+    if (e.cells[d] > 0) g.cells[d] = e.cells[d];
+  // Centred on the aim point in x, y; snapped to whole cells so z = 0 stays a node plane.
+  const double ax = std::round(c.projectile.aim_point_m[0] / h) * h;
+  const double ay = std::round(c.projectile.aim_point_m[1] / h) * h;
+  g.origin = {ax - 0.5 * g.cells[0] * h, ay - 0.5 * g.cells[1] * h, -nback * h};
+  if (g.num_cells() > 400'000'000ull)
+    throw InputError(c.source_file, 0, "euler.cell_size_m",
+                     fmt::format("gives {} cells (over 4e8): use larger cells", g.num_cells()));
+  return g;
+}
+
+struct Cols {
+  std::size_t t, cyc, dt, f, fz, imp, eke, eie, ehg, ebnd, ske, sie, shg, ser, sspr, ecpl, etot,
+      eerr, ero, mbeyond, fbeyond, act, pen, rnear, rfar, rmid, redge;
+};
+
+struct CoupledRunner {
+  const Case& cs;
+  RunObserver& obs;
+  CoupledRunOptions opt;
+  ShellMesh mesh;
+  GridSpec grid;
+  std::unique_ptr<euler::EulerSolver> euler;
+  std::unique_ptr<shell::ShellSolver> shell;
+  std::unique_ptr<coupling::CoupledStepper> stepper;
+  History hist;
+  Cols col{};
+  int probe_near = -1, probe_far = -1, probe_mid = -1;
+  double mass0 = 0, e0 = 0, impulse = 0, peak_force = 0, t_first = -1, t_last = -1;
+  double mass_beyond = 0;
+  double out_prev = 0, out_beyond = 0; ///< gelatin outflow so far; part of it through z-min
+  Clock::time_point start;
+
+  CoupledRunner(const Case& c, RunObserver& o, const CoupledRunOptions& so)
+      : cs(c), obs(o), opt(so) {
+    if (c.target.kind != TargetKind::plate && c.target.kind != TargetKind::half_ring)
+      throw InputError(c.source_file, 0, "target.kind",
+                       "run_coupled_case runs kind = \"plate\" or \"half_ring\"");
+    mesh = meshing::make_target(c.target);
+    shell::ShellSection sec;
+    sec.thickness_m = c.target.thickness_m;
+    sec.layer_angles_deg = c.target.layer_angles_deg;
+    if (sec.layer_angles_deg.empty())
+      sec.layer_angles_deg.assign(std::max(1, c.target.layers), 0.0);
+    shell::ShellMaterial mat;
+    mat.kind = shell::MaterialKind::fabric58;
+    mat.fabric = c.target.resolved;
+    shell::ShellOptions sopt;
+    sopt.dt_safety = c.run.dt_safety;
+    shell = std::make_unique<shell::ShellSolver>(mesh, sec, mat, sopt);
+    const NodeSet* edge = mesh.find_set("edge_all");
+    if (!edge) throw InputError(c.source_file, 0, "target", "mesh has no edge_all node set");
+    if (c.target.boundary == BoundaryKind::fixed)
+      shell->fix("edge_all", edge->nodes, shell::dof_all); // clamped: all DOFs
+    else
+      shell->add_springs("edge_all", edge->nodes, c.target.springs);
+    auto probe = [&](const char* name) {
+      const NodeSet* s = mesh.find_set(name);
+      return s && !s->nodes.empty() ? s->nodes.front() : -1;
+    };
+    probe_near = probe("probe_near"), probe_far = probe("probe_far");
+    probe_mid = probe("probe_edge_middle");
+
+    grid = coupled_grid(c);
+    if (c.euler.symmetry != Symmetry::none)
+      obs.on_log(LogLevel::warning, "coupled runs model the whole target: euler.symmetry is "
+                                    "ignored (symmetry none)");
+    euler::MaterialModel gel = euler::make_material(c.projectile.resolved);
+    gel.rho0_kg_m3 = c.projectile.density_kg_m3;
+    std::array<euler::FaceBc, 6> bc;
+    bc.fill(euler::FaceBc::outflow);
+    euler::SolverOptions eopt;
+    eopt.dt_safety = c.run.dt_safety;
+    eopt.dt_min_fraction = c.run.dt_min_fraction;
+    euler = std::make_unique<euler::EulerSolver>(
+        grid, std::vector<euler::MaterialModel>{gel, euler::void_material()}, bc, eopt);
+    const auto frac = projectile_fractions(c, grid, opt.use_mesh);
+    for (std::size_t i = 0; i < frac.size(); ++i)
+      if (frac[i] > 1e-12)
+        euler->set_material(i, 0, std::min(frac[i], 1.0), c.projectile.density_kg_m3, 0.0);
+    euler->fill_void();
+    euler->set_velocity_where_mass(0, 0, -c.projectile.velocity_m_s);
+    euler->initialise();
+    mass0 = euler->total_mass(0);
+    e0 = euler->kinetic_energy() + euler->internal_energy();
+    stepper = std::make_unique<coupling::CoupledStepper>(*euler, *shell);
+    add_columns();
+    record();
+  }
+
+  void add_columns() {
+    auto& h = hist;
+    col.t = h.add_column("time", "s");
+    col.cyc = h.add_column("cycle", "1");
+    col.dt = h.add_column("dt", "s");
+    col.f = h.add_column("contact_force", "N");
+    col.fz = h.add_column("contact_force_z", "N");
+    col.imp = h.add_column("impulse", "N s");
+    col.eke = h.add_column("energy_euler_kinetic", "J");
+    col.eie = h.add_column("energy_euler_internal", "J");
+    col.ehg = h.add_column("energy_euler_hourglass", "J");
+    col.ebnd = h.add_column("energy_euler_boundary", "J");
+    col.ske = h.add_column("energy_shell_kinetic", "J");
+    col.sie = h.add_column("energy_shell_internal", "J");
+    col.shg = h.add_column("energy_shell_hourglass", "J");
+    col.ser = h.add_column("energy_shell_eroded", "J");
+    col.sspr = h.add_column("energy_shell_spring_damping", "J");
+    col.ecpl = h.add_column("energy_coupling", "J");
+    col.etot = h.add_column("energy_total", "J");
+    col.eerr = h.add_column("energy_error_rel", "1");
+    col.ero = h.add_column("eroded_elements", "1");
+    col.mbeyond = h.add_column("mass_beyond_back_face", "kg");
+    col.fbeyond = h.add_column("mass_beyond_fraction", "1");
+    col.act = h.add_column("coupling_active_points", "1");
+    col.pen = h.add_column("coupling_max_penetration", "m");
+    col.rnear = h.add_column("reaction_probe_near", "N");
+    col.rfar = h.add_column("reaction_probe_far", "N");
+    col.rmid = h.add_column("reaction_probe_edge_middle", "N");
+    col.redge = h.add_column("reaction_edge_all", "N");
+  }
+
+  /// Gelatin beyond the back face: cells more than one cell below the local back face
+  /// (z_surface - t/2 - h), the surface height per grid column taken from the element whose
+  /// centroid is nearest in x, y among those whose x-y box holds the column centre (eroded ones
+  /// included, so a hole still has a face). Columns no element covers do not count.
+  double gelatin_beyond() const {
+    const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
+    const double h = grid.spacing[0];
+    std::vector<double> zs(static_cast<std::size_t>(nx) * ny,
+                           std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> best(zs.size(), std::numeric_limits<double>::infinity());
+    const auto& s = *shell;
+    for (std::size_t e = 0; e < s.num_elements(); ++e) {
+      const auto& q = s.quads_[e];
+      double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, cx = 0, cy = 0, cz = 0;
+      for (int n : q) {
+        x0 = std::min(x0, s.nx_[n]), x1 = std::max(x1, s.nx_[n]);
+        y0 = std::min(y0, s.ny_[n]), y1 = std::max(y1, s.ny_[n]);
+        cx += 0.25 * s.nx_[n], cy += 0.25 * s.ny_[n], cz += 0.25 * s.nz_[n];
+      }
+      const int i0 = std::max(0, static_cast<int>(std::ceil((x0 - grid.origin[0]) / h - 0.5)));
+      const int i1 =
+          std::min(nx - 1, static_cast<int>(std::floor((x1 - grid.origin[0]) / h - 0.5)));
+      const int j0 = std::max(0, static_cast<int>(std::ceil((y0 - grid.origin[1]) / h - 0.5)));
+      const int j1 =
+          std::min(ny - 1, static_cast<int>(std::floor((y1 - grid.origin[1]) / h - 0.5)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const double px = grid.origin[0] + (i + 0.5) * h, py = grid.origin[1] + (j + 0.5) * h;
+          const double d2 = (px - cx) * (px - cx) + (py - cy) * (py - cy);
+          const std::size_t col_ix = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+          if (d2 < best[col_ix]) best[col_ix] = d2, zs[col_ix] = cz;
+        }
+    }
+    const double off = 0.5 * cs.target.thickness_m + h;
+    const auto m = euler->mass(0);
+    double sum = 0;
+    for (int k = 0; k < nz; ++k) {
+      const double zc = grid.origin[2] + (k + 0.5) * h;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const double z = zs[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j];
+          if (std::isfinite(z) && zc < z - off) sum += m[grid.index(i, j, k)];
+        }
+    }
+    return sum;
+  }
+
+  std::pair<double, double> boundary_layer_mass() const {
+    const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
+    const auto m = euler->mass(0);
+    double bottom = 0, all = 0;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const bool lat = i == 0 || j == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1;
+          if (!lat && k != 0) continue;
+          const double mc = m[grid.index(i, j, k)];
+          all += mc;
+          if (k == 0) bottom += mc;
+        }
+    return {bottom, all};
+  }
+
+  double node_reaction(int n) const {
+    if (n < 0) return 0;
+    const double* r = &shell->reaction_[3 * static_cast<std::size_t>(n)];
+    return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  }
+
+  void record() {
+    const auto& e = *euler;
+    const auto& T = e.totals();
+    const auto en = shell->energies();
+    const auto& cf = stepper->contact_force();
+    const double f = std::sqrt(cf[0] * cf[0] + cf[1] * cf[1] + cf[2] * cf[2]);
+    const double dt = stepper->last_dt();
+    impulse += f * dt;
+    peak_force = std::max(peak_force, f);
+    if (f > 0 && t_first < 0) t_first = stepper->time() - dt;
+    if (f > 0) t_last = stepper->time();
+    // Gelatin that left the grid: the outflow totals do not say through which face, so this
+    // cycle's outflow is split in proportion to the gelatin in the bottom cell layer versus all
+    // boundary layers (an estimate; docs/coupling.md). The bottom layer is beyond the back face.
+    const double out_now = T.outflow_mass_kg[0];
+    if (out_now > out_prev) {
+      const auto [bottom, all] = boundary_layer_mass();
+      if (all > 0) out_beyond += (out_now - out_prev) * bottom / all;
+    }
+    out_prev = out_now;
+    mass_beyond = gelatin_beyond() + out_beyond;
+    const double ecpl = stepper->coupling().totals().energy_J();
+    const double etot = e.kinetic_energy() + e.internal_energy() + T.hourglass_work_J +
+                        T.boundary_energy_J + T.remap_ke_lost_J + en.total() - en.external_work +
+                        ecpl;
+    double redge = 0;
+    for (std::size_t n = 0; n < shell->num_nodes(); ++n) redge += shell->reaction_[3 * n + 2];
+    hist.append({stepper->time(),
+                 static_cast<double>(stepper->cycle()),
+                 dt,
+                 f,
+                 -cf[2],
+                 impulse,
+                 e.kinetic_energy(),
+                 e.internal_energy(),
+                 T.hourglass_work_J,
+                 T.boundary_energy_J,
+                 en.kinetic,
+                 en.internal,
+                 en.hourglass,
+                 en.eroded,
+                 en.spring + en.damping,
+                 ecpl,
+                 etot,
+                 (etot - e0) / e0,
+                 static_cast<double>(shell->eroded_count()),
+                 mass_beyond,
+                 mass_beyond / mass0,
+                 static_cast<double>(stepper->coupling().active_points()),
+                 stepper->coupling().max_penetration(),
+                 node_reaction(probe_near),
+                 node_reaction(probe_far),
+                 node_reaction(probe_mid),
+                 redge});
+  }
+
+  std::shared_ptr<Frame> frame() const {
+    auto fr = std::make_shared<Frame>();
+    fr->time = stepper->time();
+    fr->cycle = stepper->cycle();
+    ShellFrame sf;
+    shell->fill_frame(sf);
+    fr->shell = std::move(sf);
+    // Minimal grid part (run_case.cpp's make_frame is file-local there).
+    GridFrame g;
+    g.cells = grid.cells, g.origin = grid.origin, g.spacing = grid.spacing;
+    const std::size_t nc = grid.num_cells();
+    const double v0 = euler->cell_volume();
+    for (int m = 0; m < euler->num_materials(); ++m) {
+      FieldArray f{"vf_" + euler->materials()[m].name, "1", 1, std::vector<double>(nc)};
+      for (std::size_t c = 0; c < nc; ++c) f.values[c] = euler->volume(m)[c] / v0;
+      g.cell_fields.push_back(std::move(f));
+    }
+    g.cell_fields.push_back(
+        {"pressure", "Pa", 1, {euler->pressure().begin(), euler->pressure().end()}});
+    const std::size_t nn = euler->num_nodes();
+    FieldArray vel{"velocity", "m/s", 3, std::vector<double>(3 * nn)};
+    for (std::size_t n = 0; n < nn; ++n)
+      for (int d = 0; d < 3; ++d) vel.values[3 * n + d] = euler->velocity(d)[n];
+    g.point_fields.push_back(std::move(vel));
+    fr->grid = std::move(g);
+    return fr;
+  }
+
+  template <class OnFrame>
+  RunResult loop(OnFrame&& on_frame) {
+    RunResult r;
+    const double t_end = opt.end_time_s >= 0 ? opt.end_time_s : cs.run.end_time_s;
+    const double out_dt = cs.run.output_interval_s > 0 ? cs.run.output_interval_s : t_end;
+    double next_out = 0;
+    start = Clock::now();
+    on_frame();
+    next_out += out_dt;
+    auto last_progress = Clock::now();
+    while (stepper->time() < t_end * (1 - 1e-12)) {
+      if (obs.cancel_requested()) {
+        r.cancelled = true;
+        break;
+      }
+      if (cs.run.max_cycles > 0 && stepper->cycle() >= cs.run.max_cycles) break;
+      stepper->step(); // the shell's step cannot be clipped: outputs land on the next cycle
+      record();
+      if (stepper->time() >= next_out * (1 - 1e-12)) {
+        on_frame();
+        while (next_out <= stepper->time()) next_out += out_dt;
+      }
+      const auto now = Clock::now();
+      if (now - last_progress > std::chrono::milliseconds(200)) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        Progress pr;
+        pr.time_s = stepper->time();
+        pr.end_time_s = t_end;
+        pr.cycle = stepper->cycle();
+        pr.dt_s = stepper->last_dt();
+        pr.cycles_per_s = wall > 0 ? stepper->cycle() / wall : 0;
+        pr.eta_s = stepper->time() > 0 ? wall * (t_end - stepper->time()) / stepper->time() : 0;
+        obs.on_progress(pr);
+      }
+    }
+    r.completed = !r.cancelled && stepper->time() >= t_end * (1 - 1e-12);
+    r.cycles = stepper->cycle();
+    r.end_time_s = stepper->time();
+    r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    r.cell_cycles_per_s =
+        r.wall_s > 0 ? grid.num_cells() * static_cast<double>(r.cycles) / r.wall_s : 0;
+    return r;
+  }
+
+  void fill_summary(RunResult& r, const std::string& status) {
+    Summary& S = r.summary;
+    const std::size_t eroded = shell->eroded_count();
+    const double frac = mass_beyond / mass0;
+    const bool hole = eroded > 0;
+    const bool penetrated = hole && frac > kPenetrationMassFraction;
+    const double dur = t_last > t_first ? t_last - t_first : 0;
+    S.set("case", cs.name);
+    S.set("status", status);
+    S.set("target", std::string(cs.target.kind == TargetKind::plate ? "plate" : "half_ring"));
+    S.set("penetrated", penetrated);
+    S.set("penetration.through_hole", hole);
+    S.set("penetration.mass_beyond_fraction", frac);
+    S.set("penetration.mass_fraction_threshold", kPenetrationMassFraction);
+    S.set("penetration.outflow_beyond_kg", out_beyond);
+    S.set("eroded_elements", static_cast<long long>(eroded));
+    S.set("time.end_s", stepper->time());
+    S.set("cycles", static_cast<long long>(stepper->cycle()));
+    S.set("run_time_s", r.wall_s);
+    S.set("threads", static_cast<long long>(omp_get_max_threads()));
+    S.set("throughput.cell_cycles_per_s", r.cell_cycles_per_s);
+    S.set("grid.cells", fmt::format("{} x {} x {}", grid.cells[0], grid.cells[1], grid.cells[2]));
+    S.set("grid.cell_size_m", grid.spacing[0]);
+    S.set("shell.elements", static_cast<long long>(shell->num_elements()));
+    S.set("coupling.points", static_cast<long long>(stepper->coupling().num_points()));
+    S.set("coupling.points_per_edge",
+          static_cast<long long>(stepper->coupling().points_per_edge()));
+    S.set("projectile.mass_kg", mass0);
+    S.set("projectile.velocity_m_s", cs.projectile.velocity_m_s);
+    S.set("force.peak_N", peak_force);
+    S.set("force.mean_N", dur > 0 ? impulse / dur : 0.0);
+    S.set("force.duration_s", dur);
+    S.set("impulse.N_s", impulse);
+    S.set("impulse.ratio_to_mV0", impulse / (mass0 * cs.projectile.velocity_m_s));
+    const auto* ee = hist.find("energy_error_rel");
+    S.set("energy.error_rel", ee && !ee->values.empty() ? ee->values.back() : 0.0);
+    S.set("energy.initial_J", e0);
+    S.set("energy.coupling_J", stepper->coupling().totals().energy_J());
+    const double m_now = euler->total_mass(0) + euler->totals().outflow_mass_kg[0];
+    S.set("mass.error_rel", std::abs(m_now - mass0) / mass0);
+  }
+};
+
+} // namespace
+
+RunResult run_coupled_case(const Case& c, const fs::path& out_dir, RunObserver& obs,
+                           const CoupledRunOptions& opt) {
+  if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
+  if (opt.write_files) {
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (!fs::is_directory(out_dir))
+      throw io::FileError("cannot create run folder " + out_dir.string() + ": " + ec.message());
+    io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
+  }
+  const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
+  CoupledRunner run(c, obs, opt);
+  omp_set_num_threads(threads); // Gmsh (meshing) may have changed the OpenMP thread count
+  std::unique_ptr<io::ResultWriter> writer;
+  if (opt.write_files && c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
+  RunResult r;
+  try {
+    r = run.loop([&] {
+      auto fr = run.frame();
+      if (writer) writer->write_frame(*fr);
+      if (opt.write_files) io::write_history_csv(out_dir / "histories.csv", run.hist);
+      obs.on_frame(std::move(fr));
+    });
+  } catch (const SolverError& e) {
+    RunResult fail;
+    fail.out_dir = out_dir;
+    fail.cycles = run.stepper->cycle();
+    fail.wall_s = std::chrono::duration<double>(Clock::now() - run.start).count();
+    run.fill_summary(fail, "failed");
+    fail.summary.set("error", std::string(e.what()));
+    if (opt.write_files) {
+      io::write_history_csv(out_dir / "histories.csv", run.hist);
+      io::write_summary_json(out_dir / "summary.json", fail.summary);
+    }
+    obs.on_log(LogLevel::error, e.what());
+    throw;
+  }
+  r.out_dir = out_dir;
+  run.fill_summary(r, r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"));
+  if (opt.write_files) {
+    io::write_history_csv(out_dir / "histories.csv", run.hist);
+    io::write_summary_json(out_dir / "summary.json", r.summary);
+  }
+  r.history = std::move(run.hist);
+  return r;
+}
+
+} // namespace si::driver

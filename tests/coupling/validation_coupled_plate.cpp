@@ -1,0 +1,60 @@
+// Coarse coupled plate runs (plate_154_coarse.toml at 100 and 200 m/s): completes, writes the
+// run folder, conserves energy to a few per cent, and prints the observables for the report.
+// Set SI_COUPLED_VELOCITIES="100,154,200" to choose velocities.
+#include "driver/coupled_run.hpp"
+#include "io/case_file.hpp"
+#include "io/history_io.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <variant>
+
+namespace si::driver {
+namespace {
+
+double num(const Summary& s, const std::string& k) {
+  for (const auto& e : s.entries)
+    if (e.first == k) {
+      if (auto* d = std::get_if<double>(&e.second)) return *d;
+      if (auto* l = std::get_if<long long>(&e.second)) return static_cast<double>(*l);
+      if (auto* b = std::get_if<bool>(&e.second)) return *b ? 1 : 0;
+    }
+  return -1;
+}
+
+TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
+  std::vector<double> vs{100, 200};
+  if (const char* env = std::getenv("SI_COUPLED_VELOCITIES")) {
+    vs.clear();
+    std::stringstream ss(env);
+    std::string tok;
+    while (std::getline(ss, tok, ',')) vs.push_back(std::stod(tok));
+  }
+  for (double v : vs) {
+    Case c = io::load_case(std::string(SI_SOURCE_DIR) + "/resources/cases/plate_154_coarse.toml");
+    c.projectile.velocity_m_s = v;
+    c.name = "plate_coarse_" + std::to_string(static_cast<int>(v));
+    c.euler.symmetry = Symmetry::none;
+    RunObserver obs;
+    const auto dir = std::filesystem::path(SI_BINARY_DIR) / "coupled_runs" / c.name;
+    const RunResult r = run_coupled_case(c, dir, obs);
+    ASSERT_TRUE(r.completed);
+    const auto& S = r.summary;
+    std::printf("V=%g: penetrated=%g eroded=%g beyond=%.4f peakF=%.4g N meanF=%.4g N "
+                "impulse=%.4g N s (ratio %.3f) energy_err=%.3e coupling_E=%.4g J E0=%.4g J "
+                "cycles=%g wall=%.1f s\n",
+                v, num(S, "penetrated"), num(S, "eroded_elements"),
+                num(S, "penetration.mass_beyond_fraction"), num(S, "force.peak_N"),
+                num(S, "force.mean_N"), num(S, "impulse.N_s"), num(S, "impulse.ratio_to_mV0"),
+                num(S, "energy.error_rel"), num(S, "energy.coupling_J"), num(S, "energy.initial_J"),
+                num(S, "cycles"), r.wall_s);
+    EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "histories.csv"));
+    EXPECT_LT(std::abs(num(S, "energy.error_rel")), 0.05);
+  }
+}
+
+} // namespace
+} // namespace si::driver
