@@ -1,9 +1,11 @@
 // softimpact-studio: the desktop app. Options make it scriptable (screenshots, demos):
 //   softimpact-studio [--case FILE] [--open RUN_DIR] [--run] [--screenshot PNG] [--synthetic]
 #include "studio/main_window.hpp"
+#include "studio/results_panel.hpp"
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
@@ -22,17 +24,30 @@ int main(int argc, char** argv) {
                                     "After the run (or opening), save a picture "
                                     "of the window and quit.",
                                     "png");
+  const QCommandLineOption time_opt("show-time",
+                                    "Before the screenshot, show the frame nearest "
+                                    "this time (ms).",
+                                    "ms");
+  const QCommandLineOption view_opt("view", "View: iso, front, back or section.", "view");
   const QCommandLineOption synth_opt("synthetic", "Use the synthetic run instead of the solver.");
-  cli.addOptions({case_opt, open_opt, run_opt, shot_opt, synth_opt});
+  cli.addOptions({case_opt, open_opt, run_opt, shot_opt, time_opt, view_opt, synth_opt});
   cli.process(app);
 
   si::studio::MainWindow w;
   if (cli.isSet(synth_opt)) w.findChild<QAction*>("actionSyntheticRun")->trigger();
   w.show();
+  if (cli.isSet(view_opt)) {
+    const int v = QStringList{"iso", "front", "back", "section"}.indexOf(cli.value(view_opt));
+    if (v < 0) return 2;
+    w.results()->findChild<QComboBox*>("viewCombo")->setCurrentIndex(v);
+  }
   if (cli.isSet(case_opt) && !w.load_case(cli.value(case_opt))) return 2;
   if (cli.isSet(open_opt) && !w.open_result(cli.value(open_opt))) return 2;
   const QString shot = cli.value(shot_opt);
-  auto save_and_quit = [&w, shot] {
+  const bool show_time = cli.isSet(time_opt);
+  const double time_ms = cli.value(time_opt).toDouble();
+  auto save_and_quit = [&w, shot, show_time, time_ms] {
+    if (show_time) w.results()->set_current_time(time_ms * 1e-3);
     QApplication::processEvents();
     const bool ok = w.grab().save(shot);
     std::fprintf(stderr, "%s %s\n", ok ? "wrote" : "could not write", qPrintable(shot));

@@ -25,11 +25,29 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace si::studio {
 namespace {
 constexpr int kMaxRecent = 8;
 constexpr const char* kRecentKey = "recentCases";
+
+/// "element 12: damage_mean = 0.43" for a cell field; the element alone otherwise.
+QString describe_element(const RenderView& view, int element) {
+  QString text = QObject::tr("element %1").arg(element);
+  const auto frame = view.frame();
+  if (!frame || !frame->shell) return text;
+  for (const auto& f : frame->shell->cell_fields) {
+    const auto i = static_cast<std::size_t>(element) * static_cast<std::size_t>(f.components);
+    if (f.name != view.options().field || i >= f.values.size()) continue;
+    const int c = std::clamp(view.options().component, 0, f.components - 1);
+    text += QString(": %1 = %2 %3")
+                .arg(QString::fromStdString(f.name))
+                .arg(f.values[i + static_cast<std::size_t>(c)], 0, 'g', 4)
+                .arg(f.unit == "1" ? QString() : QString::fromStdString(f.unit));
+  }
+  return text;
+}
 
 QString format_seconds(double s) {
   if (s < 60) return QString("%1 s").arg(s, 0, 'f', 0);
@@ -41,6 +59,8 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), runs_root_(std::filesystem::current_path() / "runs") {
   setObjectName("mainWindow");
   setWindowTitle(tr("SoftImpact Studio"));
+  connect(this, &MainWindow::run_done, this,
+          [this] { setWindowTitle(tr("SoftImpact Studio - %1").arg(run_name_)); });
   controller_ = new RunController(this);
   plot_timer_ = new QTimer(this);
   plot_timer_->setObjectName("plotTimer");
@@ -118,7 +138,7 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(results_, &ResultsPanel::time_changed, plots_, &PlotPanel::set_cursor_time);
   connect(results_->view(), &RenderView::element_picked, this,
-          [this](int e) { pick_label_->setText(tr("element %1").arg(e)); });
+          [this](int e) { pick_label_->setText(describe_element(*results_->view(), e)); });
 
   build_menus();
   resize(1500, 950);
@@ -348,6 +368,15 @@ bool MainWindow::open_result(const QString& dir) {
   if (controller_->running()) return false;
   try {
     RunFolder r = load_run_folder(dir.toStdString());
+    // The form shows the run's resolved case, so "Run" repeats it.
+    if (const auto case_file = r.directory / "case.toml"; std::filesystem::exists(case_file)) {
+      try {
+        form_->set_case(load_case_file(case_file));
+      } catch (const std::exception& e) {
+        log_message(static_cast<int>(si::LogLevel::warning),
+                    tr("case.toml of the run not loaded: %1").arg(e.what()));
+      }
+    }
     run_dir_ = r.directory;
     run_name_ = QString::fromStdString(r.name);
     history_ = r.history;

@@ -81,7 +81,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   time_label_->setMinimumWidth(110);
   fringe_ = new QComboBox(this);
   fringe_->setObjectName("fringeCombo");
-  fringe_->setMinimumContentsLength(18);
+  fringe_->setMinimumContentsLength(14);
   view_kind_ = new QComboBox(this);
   view_kind_->setObjectName("viewCombo");
   view_kind_->addItems({tr("Iso"), tr("Front"), tr("Back"), tr("Section")});
@@ -94,12 +94,14 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   bar->addWidget(play_);
   bar->addWidget(slider_, 1);
   bar->addWidget(time_label_);
-  bar->addWidget(new QLabel(tr("Fringe:"), this));
-  bar->addWidget(fringe_);
-  bar->addWidget(view_kind_);
-  bar->addWidget(gelatin_);
-  bar->addWidget(eroded_);
   top->addLayout(bar);
+  auto* opts = new QHBoxLayout();
+  opts->addWidget(new QLabel(tr("Fringe:"), this));
+  opts->addWidget(fringe_, 1);
+  opts->addWidget(view_kind_);
+  opts->addWidget(gelatin_);
+  opts->addWidget(eroded_);
+  top->addLayout(opts);
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->setObjectName("viewSplitter");
@@ -216,6 +218,16 @@ int ResultsPanel::current_index() const {
 
 void ResultsPanel::set_current_index(int index) {
   slider_->setValue(index);
+}
+
+void ResultsPanel::set_current_time(double time_s) {
+  if (frames_.empty()) return;
+  int best = 0;
+  for (int i = 1; i < frame_count(); ++i)
+    if (std::abs(frames_[static_cast<std::size_t>(i)]->time - time_s) <
+        std::abs(frames_[static_cast<std::size_t>(best)]->time - time_s))
+      best = i;
+  set_current_index(best);
 }
 
 double ResultsPanel::current_time() const {

@@ -48,6 +48,7 @@ public:
   int frame_count() const { return static_cast<int>(frames_.size()); }
   int current_index() const;
   void set_current_index(int index);
+  void set_current_time(double time_s); ///< the frame nearest `time_s`
   double current_time() const;
   si::render::SceneOptions scene_options() const;
   bool select_fringe(const std::string& field, int component = -1);

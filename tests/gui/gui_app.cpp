@@ -146,6 +146,21 @@ TEST_F(App, RunsACaseToTheEndAndShowsDamageColours) {
   EXPECT_GT(high, total / 200) << "damaged zone visible";
   EXPECT_GT(low, total / 200) << "undamaged plate visible";
 
+  // A click picks the element under the cursor; the status bar shows its value.
+  auto* view = panel->view();
+  // The centre elements are eroded (hidden) at the end: try points along the middle row.
+  QPoint centre;
+  std::optional<int> picked;
+  for (int k = 3; k <= 7 && !picked; ++k) {
+    centre = QPoint(view->width() * k / 10, view->height() / 2);
+    picked = view->pick(centre.x(), centre.y());
+  }
+  ASSERT_TRUE(picked.has_value()) << "the plate fills the middle of the front view";
+  QTest::mouseClick(view, Qt::LeftButton, {}, centre);
+  const QString pick_text = w->findChild<QLabel*>("pickLabel")->text();
+  EXPECT_TRUE(pick_text.startsWith(QString("element %1: damage_mean = ").arg(*picked)))
+      << pick_text.toStdString();
+
   // Time slider moves the cursor and the picture.
   panel->set_current_index(0);
   EXPECT_NEAR(w->plots()->cursor_time(), 0.0, 1e-15);
