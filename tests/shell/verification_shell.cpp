@@ -229,6 +229,49 @@ TEST(ShellVerification, DISABLED_ScordelisLoRoof) {
   }
 }
 
+TEST(ShellVerification, CurvedTubeBendsAsABeam) {
+  // Curved facets in membrane shear and hoop action: a long thin tube (R = 1, L = 20, t = 0.02,
+  // nu = 0) on end diaphragms under its weight q per area deflects as a Timoshenko beam,
+  // 5 w L^4 / (384 E I) (1 + 384 E I / (40 L^2 G A_s)), I = pi R^3 t, A_s = pi R t, w = 2 pi R q.
+  // Half model in the arc (symmetry at x = 0), half in length; mean of top and bottom deflection
+  // (removes the ovalisation).
+  const double R = 1, L = 20, t = 0.02, E = 1e9, q = 1e-3, pi = std::numbers::pi;
+  const double I = pi * R * R * R * t, w = q * 2 * pi * R;
+  const double ref = 5 * w * std::pow(L, 4) / (384 * E * I) *
+                     (1 + 384 * E * I / (40 * L * L * (E / 2) * pi * R * t));
+  double prev = 1e9;
+  for (int n : {12, 24}) {
+    ShellMesh mesh = test::roof_mesh(R, L / 2, 180.0, n, 5 * n / 3);
+    ShellOptions opt;
+    opt.kinetic_damping = true;
+    ShellSolver s(mesh, section(t, 2), iso(E, 0.0, 1000.0), opt);
+    s.fix("diaphragm", mesh.find_set("diaphragm")->nodes, dof_x | dof_z);
+    s.fix("midspan", mesh.find_set("midspan")->nodes, dof_y | dof_rx | dof_rz);
+    s.fix("top", mesh.find_set("crown")->nodes, dof_x | dof_ry | dof_rz);
+    s.fix("bottom", mesh.find_set("free_edge")->nodes, dof_x | dof_ry | dof_rz);
+    PressureLoad g;
+    g.magnitude_Pa = q;
+    g.follower = false;
+    s.add_pressure(g);
+    const int top = mesh.find_set("crown")->nodes[0], bot = mesh.find_set("free_edge")->nodes[0];
+    double last = 0;
+    for (int block = 0; block < 200; ++block) {
+      for (int i = 0; i < 500; ++i) s.step();
+      const double d = -(s.nz_[top] - s.z0_[top]);
+      if (block > 3 && std::abs(d - last) < 1e-6 * std::abs(d)) break;
+      last = d;
+    }
+    const double d = -0.5 * (s.nz_[top] - s.z0_[top] + s.nz_[bot] - s.z0_[bot]);
+    const double err = std::abs(d / ref - 1);
+    std::printf("[tube %dx%d] deflection %.5e (beam %.5e, error %.2f %%), cycles %lld\n", n,
+                5 * n / 3, d, ref, 100 * err, s.cycle());
+    EXPECT_LT(err, 0.02);
+    EXPECT_LT(err, prev);
+    prev = err;
+    expect_hourglass_small(s, "tube");
+  }
+}
+
 TEST(ShellVerification, FreeVibrationEnergyDrift) {
   // No damping: total energy (kinetic + internal + hourglass) constant within 0.5 % over 1000
   // periods of the highest mode (T_max ~ pi dt_crit). Initial velocity mixes low and high modes.
