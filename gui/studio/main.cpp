@@ -55,8 +55,13 @@ int main(int argc, char** argv) {
   };
   if (cli.isSet(run_opt)) {
     if (!shot.isEmpty())
-      QObject::connect(&w, &si::studio::MainWindow::run_done, &w,
-                       [&](bool ok, bool) { ok ? save_and_quit() : QApplication::exit(1); });
+      QObject::connect(&w, &si::studio::MainWindow::run_done, &w, [&](bool ok, bool) {
+        // After the actions have followed the end of the run.
+        if (ok)
+          QTimer::singleShot(100, &w, save_and_quit);
+        else
+          QApplication::exit(1);
+      });
     QTimer::singleShot(0, &w, [&w] {
       if (!w.start_run()) QApplication::exit(2);
     });

@@ -302,6 +302,8 @@ bool MainWindow::start_run() {
   plots_->clear();
   progress_->setValue(0);
   log_message(0, tr("run %1 -> %2").arg(run_name_, QString::fromStdString(run_dir_.string())));
+  last_progress_ = {};
+  run_clock_.start();
   return controller_->start(c, run_dir_);
 }
 
@@ -323,6 +325,7 @@ void MainWindow::cancel_run() {
 }
 
 void MainWindow::on_progress(const si::Progress& p) {
+  last_progress_ = p;
   const double frac = p.end_time_s > 0 ? p.time_s / p.end_time_s : 0;
   progress_->setValue(static_cast<int>(1000 * frac));
   progress_label_->setText(tr("t = %1 / %2 ms   cycle %3   %4 cycles/s   ETA %5")
@@ -354,9 +357,16 @@ void MainWindow::on_finished(bool ok, bool cancelled, const QString& error) {
   } else if (ok) {
     progress_->setValue(1000);
     // The solver reports progress a few times a second; the last report may predate the end.
-    progress_label_->setText(tr("finished: t = %1 ms, %2 frames")
+    const double wall_s = run_clock_.elapsed() * 1e-3;
+    // The shown frame is the last one after a run; its cycle is later than the last report.
+    if (const auto f = results_->view()->frame())
+      last_progress_.cycle = std::max(last_progress_.cycle, f->cycle);
+    progress_label_->setText(tr("finished: %1 frames to t = %2 ms, %3 cycles in %4 (%5 cycles/s)")
+                                 .arg(results_->frame_count())
                                  .arg(results_->current_time() * 1e3, 0, 'f', 3)
-                                 .arg(results_->frame_count()));
+                                 .arg(last_progress_.cycle)
+                                 .arg(format_seconds(wall_s))
+                                 .arg(wall_s > 0 ? last_progress_.cycle / wall_s : 0.0, 0, 'f', 0));
     log_message(0, tr("finished; results in %1").arg(QString::fromStdString(run_dir_.string())));
   } else {
     progress_label_->setText(tr("failed: %1").arg(error));

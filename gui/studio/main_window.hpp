@@ -5,6 +5,7 @@
 #include "core/history.hpp"
 #include "core/run.hpp"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <filesystem>
 #include <functional>
@@ -96,6 +97,8 @@ private:
   std::optional<si::History> history_, compare_history_;
   QString compare_name_;
   bool finished_ = false;
+  si::Progress last_progress_;
+  QElapsedTimer run_clock_;
   std::vector<Reaction*> reactions_;
 };
 
