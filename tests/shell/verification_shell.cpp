@@ -51,8 +51,8 @@ TEST(ShellVerification, MembranePatch) {
   for (int n : mesh.find_set("boundary")->nodes) {
     const double x = mesh.x[n], y = mesh.y[n];
     const double vx = kScale * 1e-3 * (x + y / 2) / T, vy = kScale * 1e-3 * (y + x / 2) / T;
-    s.prescribe_velocity("b" + std::to_string(n), std::vector<int>{n}, dof_all,
-                         {vx, vy, 0, 0, 0, 0}, {{T, 1.0}, {T * (1 + 1e-9), 0.0}});
+    s.prescribe_velocity(std::to_string(n), std::vector<int>{n}, dof_all, {vx, vy, 0, 0, 0, 0},
+                         {{T, 1.0}, {T * (1 + 1e-9), 0.0}});
   }
   s.fix("all_z", all_nodes(8), dof_z | dof_rotations);
   s.run_until(40 * T);
@@ -85,7 +85,7 @@ TEST(ShellVerification, BendingPatch) {
     const double x = mesh.x[n], y = mesh.y[n];
     const double w = kScale * 1e-3 * (x * x + x * y + y * y) / 2;
     const double wx = kScale * 1e-3 * (x + y / 2), wy = kScale * 1e-3 * (y + x / 2);
-    s.prescribe_velocity("n" + std::to_string(n), std::vector<int>{static_cast<int>(n)}, dof_all,
+    s.prescribe_velocity(std::to_string(n), std::vector<int>{static_cast<int>(n)}, dof_all,
                          {0, 0, w / T, wy / T, -wx / T, 0}, {{T, 1.0}, {T * (1 + 1e-9), 0.0}});
   }
   s.run_until(1.5 * T);
