@@ -36,10 +36,17 @@ std::vector<Fringe> fringes_of(const si::Frame& frame) {
     out.push_back({label, f->name, comp});
     used.push_back(f->name);
   };
-  // Preferred order first, then whatever else the frame carries.
+  // Preferred order first, then whatever else the frame carries. Names follow the shell solver:
+  // damage_a/b/s (fabric directions a, b and shear, mean over the plies), damage_<d>_ip<k> (ply
+  // k), failed_layers, N_* / M_* / Q_* stress resultants, displacement.
+  auto is_ply = [](const std::string& n) { return n.find("_ip") != std::string::npos; };
   add(cell("damage_mean"), "Damage, mean");
+  for (const char* d : {"a", "b", "s"})
+    add(cell(std::string("damage_") + d),
+        QString("Damage %1 (ply mean)").arg(d[0] == 's' ? QString("shear") : QString(d)));
   for (const auto& f : s.cell_fields)
-    if (f.name.rfind("damage_", 0) == 0 && f.name != "damage_mean")
+    if (f.name.rfind("damage_", 0) == 0 && !is_ply(f.name) &&
+        std::find(used.begin(), used.end(), f.name) == used.end())
       add(&f, QString("Damage %1").arg(QString::fromStdString(f.name.substr(7))));
   add(cell("failed_layers"), "Failed layers");
   if (const auto* d = point("displacement")) {
@@ -47,10 +54,21 @@ std::vector<Fringe> fringes_of(const si::Frame& frame) {
     out.push_back({"Displacement magnitude", d->name, -1});
     used.push_back(d->name);
   }
+  for (const auto& f : s.cell_fields) {
+    const bool resultant = f.name.size() > 2 && f.name[1] == '_' &&
+                           (f.name[0] == 'N' || f.name[0] == 'M' || f.name[0] == 'Q');
+    if (resultant || f.name.find("mises") != std::string::npos ||
+        f.name.find("stress") != std::string::npos)
+      add(&f, QString("Stress %1 %2 [%3]")
+                  .arg(resultant ? "resultant" : "")
+                  .arg(QString::fromStdString(f.name), QString::fromStdString(f.unit))
+                  .simplified());
+  }
   for (const auto& f : s.cell_fields)
-    if (f.name.find("mises") != std::string::npos || f.name.find("stress") != std::string::npos ||
-        f.name.find("resultant") != std::string::npos)
-      add(&f, QString("Stress: %1").arg(QString::fromStdString(f.name)));
+    if (f.name.rfind("damage_", 0) == 0 && is_ply(f.name))
+      add(&f, QString("Damage %1")
+                  .arg(QString::fromStdString(f.name.substr(7)))
+                  .replace("_ip", ", ply "));
   auto unused = [&](const std::string& n) {
     return n != "eroded" && n != "element_id" &&
            std::find(used.begin(), used.end(), n) == used.end();

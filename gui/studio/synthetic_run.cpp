@@ -31,9 +31,9 @@ si::ShellFrame synthetic_shell(int n, double side_m, double s) {
       disp.values.insert(disp.values.end(), {0.0, 0.0, w});
     }
   f.point_fields.push_back(std::move(disp));
-  si::FieldArray d11{"damage_11", "1", 1, {}}, d22{"damage_22", "1", 1, {}},
-      d12{"damage_12", "1", 1, {}}, dm{"damage_mean", "1", 1, {}}, fl{"failed_layers", "1", 1, {}},
-      vm{"von_mises", "Pa", 1, {}};
+  si::FieldArray d11{"damage_a", "1", 1, {}}, d22{"damage_b", "1", 1, {}},
+      d12{"damage_s", "1", 1, {}}, dm{"damage_mean", "1", 1, {}}, fl{"failed_layers", "1", 1, {}},
+      vm{"N_xx", "N/m", 1, {}};
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       f.quads.push_back({j * np + i, j * np + i + 1, (j + 1) * np + i + 1, (j + 1) * np + i});
@@ -48,7 +48,7 @@ si::ShellFrame synthetic_shell(int n, double side_m, double s) {
       const double mean = (a + b + 0.5 * (a + b)) / 3.0;
       dm.values.push_back(mean);
       fl.values.push_back(std::floor(6.0 * mean));
-      vm.values.push_back(400e6 * s * std::exp(-4.0 * r * r));
+      vm.values.push_back(1.2e6 * s * std::exp(-4.0 * r * r));
       f.eroded.push_back(mean >= 0.999 ? 1 : 0);
     }
   for (auto* a : {&d11, &d22, &d12, &dm, &fl, &vm}) f.cell_fields.push_back(std::move(*a));

@@ -20,8 +20,9 @@ struct SyntheticRunOptions {
   int max_elements_per_side = 24;
 };
 
-/// Square plate of n x n elements and side `side_m` at time fraction `s` in [0, 1]: damage_11,
-/// damage_22, damage_12, damage_mean, failed_layers, von_mises cell fields, displacement point
+/// Square plate of n x n elements and side `side_m` at time fraction `s` in [0, 1], with the shell
+/// solver's field names: damage_a, damage_b, damage_s, damage_mean, failed_layers, N_xx cell
+/// fields, displacement point
 /// field; elements with damage_mean = 1 eroded.
 si::ShellFrame synthetic_shell(int n, double side_m, double s);
 /// Small Euler grid with vf_gelatin of a cylinder flattening on the plate at time fraction s.

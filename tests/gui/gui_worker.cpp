@@ -4,6 +4,7 @@
 #include "io/results_reader.hpp"
 #include "studio/case_form.hpp"
 #include "studio/case_io.hpp"
+#include "studio/results_panel.hpp"
 #include "studio/run_controller.hpp"
 #include "studio/synthetic_run.hpp"
 
@@ -161,4 +162,21 @@ TEST(CaseForm, RejectsABadFieldWithAMessageNamingIt) {
   form.field("target.material")->setProperty("text", "no_such_laminate");
   EXPECT_FALSE(form.validate(message));
   EXPECT_TRUE(message.contains("no_such_laminate")) << message.toStdString();
+}
+
+TEST(Fringes, OfferDamagePerDirectionLayersDisplacementAndResultants) {
+  si::Frame f;
+  f.shell = synthetic_shell(4, 0.6, 0.5);
+  f.shell->cell_fields.push_back({"damage_a_ip1", "1", 1, std::vector<double>(16, 0.0)});
+  f.shell->cell_fields.push_back({"eroded", "1", 1, std::vector<double>(16, 0.0)});
+  const auto fr = fringes_of(f);
+  std::vector<std::string> fields;
+  for (const auto& x : fr)
+    fields.push_back(x.field + (x.component >= 0 ? "#" + std::to_string(x.component) : ""));
+  const std::vector<std::string> expected{"damage_mean",  "damage_a",      "damage_b",
+                                          "damage_s",     "failed_layers", "displacement#2",
+                                          "displacement", "N_xx",          "damage_a_ip1"};
+  EXPECT_EQ(fields, expected);
+  EXPECT_EQ(fr.back().label, "Damage a, ply 1");
+  EXPECT_EQ(fr[7].label, "Stress resultant N_xx [N/m]");
 }
