@@ -11,6 +11,7 @@
 #include "studio/run_controller.hpp"
 #include "studio/synthetic_run.hpp"
 
+#include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -22,6 +23,7 @@
 #include <QProgressBar>
 #include <QTest>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
 
@@ -187,6 +189,8 @@ TEST_F(App, CancelReturnsControlAndLeavesAReadableFolder) {
   clock.start();
   action(*w, "actionCancel")->trigger();
   ASSERT_TRUE(QTest::qWaitFor([&] { return done; }, 5000));
+  std::printf("synthetic run: cancel returned control in %lld ms\n",
+              static_cast<long long>(clock.elapsed()));
   EXPECT_LT(clock.elapsed(), 500) << "one output interval is 4 cycles = 80 ms here";
   EXPECT_TRUE(cancelled);
   EXPECT_TRUE(action(*w, "actionRun")->isEnabled());
@@ -233,6 +237,13 @@ TEST_F(App, ExportsTheRenderersImageAndThePlottedSeries) {
       differ += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 3;
     }
   EXPECT_EQ(differ, 0);
+  // Play runs through the frames to the last one and stops.
+  w->results()->set_current_index(0);
+  auto* play = w->results()->findChild<QAbstractButton*>("playButton");
+  ASSERT_NE(play, nullptr);
+  play->click();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !play->isChecked(); }, 10000));
+  EXPECT_EQ(w->results()->current_index(), 8);
   std::ifstream in(csv.toStdString());
   std::string header, line;
   std::getline(in, header);
@@ -333,6 +344,8 @@ TEST_F(SolverApp, CancelStopsTheSolverAndKeepsAReadableFolder) {
   action(*w, "actionCancel")->trigger();
   ASSERT_TRUE(QTest::qWaitFor([&] { return done; }, 10000));
   // One output interval of this case takes about 0.6 s of wall time on two cores.
+  std::printf("solver run: cancel returned control in %lld ms after %d frames\n",
+              static_cast<long long>(clock.elapsed()), arrived);
   EXPECT_LT(clock.elapsed(), 2000);
   EXPECT_TRUE(cancelled);
   const int frames = w->results()->frame_count();
