@@ -22,6 +22,7 @@
 #include <QMenu>
 #include <QProgressBar>
 #include <QTest>
+#include <QWheelEvent>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -185,6 +186,17 @@ TEST_F(App, CancelReturnsControlAndLeavesAReadableFolder) {
   int arrived = 0;
   QObject::connect(w->controller(), &RunController::frame, w.get(), [&] { ++arrived; });
   ASSERT_TRUE(QTest::qWaitFor([&] { return arrived >= 2; }, 10000));
+  // Pause holds the solver (no frames), Resume lets it go on.
+  auto* pause = action(*w, "actionPause");
+  pause->trigger();
+  EXPECT_EQ(pause->text(), "Resume");
+  QTest::qWait(200);
+  const int held = arrived;
+  QTest::qWait(400); // 5 output intervals of this run
+  EXPECT_EQ(arrived, held) << "no frames while paused";
+  pause->trigger();
+  EXPECT_EQ(pause->text(), "Pause");
+  EXPECT_TRUE(QTest::qWaitFor([&] { return arrived > held; }, 5000)) << "resumed";
   QElapsedTimer clock;
   clock.start();
   action(*w, "actionCancel")->trigger();
@@ -262,6 +274,17 @@ TEST_F(App, MouseRotatesAndComparesTwoRunsSideBySide) {
   QTest::mouseMove(view, QPoint(180, 120));
   QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(180, 120));
   EXPECT_NE(view->image(), before) << "a drag rotates the camera";
+  const QImage rotated = view->image();
+  QWheelEvent wheel(QPointF(100, 100), view->mapToGlobal(QPointF(100, 100)), QPoint(),
+                    QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view, &wheel);
+  EXPECT_NE(view->image(), rotated) << "the wheel zooms";
+  // The view renders at its own size (device pixels) after a resize.
+  w->resize(1000, 700);
+  QTest::qWait(50);
+  const double dpr = view->devicePixelRatioF();
+  EXPECT_EQ(view->image().width(), static_cast<int>(std::lround(view->width() * dpr)));
+  EXPECT_EQ(view->image().height(), static_cast<int>(std::lround(view->height() * dpr)));
 
   // Second run at another speed, then compare with the first.
   w->case_form()->field("projectile.velocity_m_s")->setProperty("value", 200.0);
