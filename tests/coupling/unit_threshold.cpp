@@ -1,0 +1,183 @@
+// Bisection logic of the threshold search with an injected probe (no solver runs): the bracket
+// halves, lo never penetrates and hi always does, the tolerance is respected, threshold.json /
+// threshold.csv are rewritten after every probe, and bad brackets or input are reported.
+#include "core/error.hpp"
+#include "driver/threshold.hpp"
+#include "io/file_util.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace si::driver {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(SI_BINARY_DIR) / "threshold_unit" / name;
+  fs::remove_all(d);
+  return d;
+}
+
+/// Fake probe: penetrates at and above v_star; records the files as they were when it was called.
+struct FakeProbe {
+  FakeProbe(double v, fs::path d) : v_star(v), dir(std::move(d)) {}
+  double v_star;
+  fs::path dir;
+  std::vector<double> calls;
+  std::vector<std::size_t> csv_rows_seen, json_probes_seen;
+
+  ThresholdProbe operator()(double v, const fs::path& folder) {
+    calls.push_back(v);
+    // What the search wrote before this probe: one row per earlier probe.
+    if (fs::exists(dir / "threshold.csv")) {
+      std::stringstream ss(io::read_file(dir / "threshold.csv"));
+      std::string line;
+      std::size_t n = 0;
+      while (std::getline(ss, line)) ++n;
+      csv_rows_seen.push_back(n - 1);
+      const auto j = nlohmann::json::parse(io::read_file(dir / "threshold.json"));
+      json_probes_seen.push_back(j["probes"].size());
+    } else {
+      csv_rows_seen.push_back(0), json_probes_seen.push_back(0);
+    }
+    EXPECT_EQ(folder.filename().string(), probe_folder_name(v));
+    ThresholdProbe p;
+    p.penetrated = v >= v_star;
+    p.eroded_elements = p.penetrated ? 12 : 0;
+    p.mass_beyond_fraction = p.penetrated ? 0.6 : 0.0;
+    p.impulse_N_s = 0.3 * v;
+    return p;
+  }
+};
+
+TEST(Threshold, BisectionHalvesAndKeepsTheInvariant) {
+  const fs::path dir = fresh_dir("bisect");
+  FakeProbe fake(151.7, dir);
+  RunObserver obs;
+  const double lo = 90, hi = 200, tol = 5;
+  const auto r = find_threshold(
+      lo, hi, tol, dir, obs, [&](double v, const fs::path& f) { return fake(v, f); }, "fake");
+  ASSERT_TRUE(r.converged);
+  EXPECT_FALSE(r.cancelled);
+  // Bracket holds the true threshold, within the tolerance.
+  EXPECT_LT(r.not_penetrated_m_s, fake.v_star);
+  EXPECT_GE(r.penetrated_m_s, fake.v_star);
+  EXPECT_LE(r.penetrated_m_s - r.not_penetrated_m_s, tol);
+  EXPECT_DOUBLE_EQ(r.threshold_m_s, 0.5 * (r.not_penetrated_m_s + r.penetrated_m_s));
+  // First the two ends, then each probe is the midpoint of the bracket before it.
+  ASSERT_GE(fake.calls.size(), 3u);
+  EXPECT_EQ(fake.calls[0], lo);
+  EXPECT_EQ(fake.calls[1], hi);
+  double a = lo, b = hi;
+  for (std::size_t i = 2; i < fake.calls.size(); ++i) {
+    EXPECT_DOUBLE_EQ(fake.calls[i], 0.5 * (a + b));
+    const double w = b - a;
+    (fake.calls[i] >= fake.v_star ? b : a) = fake.calls[i];
+    EXPECT_DOUBLE_EQ(b - a, 0.5 * w); // the interval halves
+    EXPECT_LT(a, fake.v_star);        // invariant: lo not penetrated, hi penetrated
+    EXPECT_GE(b, fake.v_star);
+  }
+  // The fewest probes that reach the tolerance: 2 + ceil(log2((hi - lo) / tol)).
+  EXPECT_EQ(fake.calls.size(),
+            2u + static_cast<std::size_t>(std::ceil(std::log2((hi - lo) / tol))));
+  EXPECT_EQ(r.probes.size(), fake.calls.size());
+  // Files were rewritten after every probe: probe i saw i rows.
+  for (std::size_t i = 0; i < fake.calls.size(); ++i) {
+    EXPECT_EQ(fake.csv_rows_seen[i], i);
+    EXPECT_EQ(fake.json_probes_seen[i], i);
+  }
+  const auto j = nlohmann::json::parse(io::read_file(dir / "threshold.json"));
+  EXPECT_EQ(j["status"], "converged");
+  EXPECT_EQ(j["probes"].size(), fake.calls.size());
+  EXPECT_DOUBLE_EQ(j["bracket"]["not_penetrated_m_s"].get<double>(), r.not_penetrated_m_s);
+  EXPECT_DOUBLE_EQ(j["bracket"]["penetrated_m_s"].get<double>(), r.penetrated_m_s);
+}
+
+TEST(Threshold, ToleranceWiderThanTheBracketNeedsOnlyTheEnds) {
+  const fs::path dir = fresh_dir("wide");
+  FakeProbe fake(120, dir);
+  RunObserver obs;
+  const auto r = find_threshold(100, 130, 40, dir, obs,
+                                [&](double v, const fs::path& f) { return fake(v, f); });
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(fake.calls.size(), 2u);
+  EXPECT_EQ(r.not_penetrated_m_s, 100);
+  EXPECT_EQ(r.penetrated_m_s, 130);
+}
+
+TEST(Threshold, BadBracketIsAnInputErrorAndKeepsTheProbe) {
+  RunObserver obs;
+  {
+    const fs::path dir = fresh_dir("lo_penetrates");
+    FakeProbe fake(80, dir);
+    try {
+      find_threshold(90, 200, 5, dir, obs, [&](double v, const fs::path& f) { return fake(v, f); });
+      FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--from"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(fake.calls.size(), 1u); // v_hi not run
+    const auto j = nlohmann::json::parse(io::read_file(dir / "threshold.json"));
+    EXPECT_EQ(j["status"], "bad_bracket");
+    EXPECT_EQ(j["probes"].size(), 1u);
+  }
+  {
+    const fs::path dir = fresh_dir("hi_holds");
+    FakeProbe fake(250, dir);
+    try {
+      find_threshold(90, 200, 5, dir, obs, [&](double v, const fs::path& f) { return fake(v, f); });
+      FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--to"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(fake.calls.size(), 2u);
+  }
+}
+
+TEST(Threshold, BadInputIsRejectedBeforeAnyProbe) {
+  RunObserver obs;
+  const fs::path dir = fresh_dir("bad_input");
+  int calls = 0;
+  auto probe = [&](double, const fs::path&) {
+    ++calls;
+    return ThresholdProbe{};
+  };
+  EXPECT_THROW(find_threshold(0, 200, 5, dir, obs, probe), InputError);
+  EXPECT_THROW(find_threshold(150, 100, 5, dir, obs, probe), InputError);
+  EXPECT_THROW(find_threshold(100, 150, 0, dir, obs, probe), InputError);
+  EXPECT_THROW(find_threshold(100, 150, std::nan(""), dir, obs, probe), InputError);
+  EXPECT_EQ(calls, 0);
+}
+
+struct CancelAfter : RunObserver {
+  int polls_left;
+  explicit CancelAfter(int n) : polls_left(n) {}
+  bool cancel_requested() override { return polls_left-- <= 0; }
+};
+
+TEST(Threshold, CancelKeepsTheBracketSoFar) {
+  const fs::path dir = fresh_dir("cancel");
+  FakeProbe fake(151.7, dir);
+  CancelAfter obs(3); // three probes, then cancelled
+  const auto r =
+      find_threshold(90, 200, 1, dir, obs, [&](double v, const fs::path& f) { return fake(v, f); });
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.probes.size(), 3u);
+  EXPECT_EQ(r.not_penetrated_m_s, 145);
+  EXPECT_EQ(r.penetrated_m_s, 200);
+  const auto j = nlohmann::json::parse(io::read_file(dir / "threshold.json"));
+  EXPECT_EQ(j["status"], "cancelled");
+}
+
+TEST(Threshold, ProbeFolderNames) {
+  EXPECT_EQ(probe_folder_name(154), "v_154.000");
+  EXPECT_EQ(probe_folder_name(128.125), "v_128.125");
+}
+
+} // namespace
+} // namespace si::driver
