@@ -29,6 +29,7 @@ inline double dot3(const double* a, const double* b) {
 struct ElemScratch {
   double e1[3], e2[3], e3[3];
   double b1[4], b2[4], g[4]; // shape-function derivatives, hourglass shape vector
+  double xl[4], yl[4];       // local in-plane node coordinates
   double area;               // in-plane (projected) area, m^2
   double area_true;          // |r31 x r42| / 2
   double lmax;               // longest edge, m
@@ -424,7 +425,7 @@ void ShellSolver::compute_forces(double dt) {
   const auto& hg = options_.hourglass;
   const double cm_fac = hg.membrane * e_max_ * h / 8.0;
   const double cb_fac = hg.bending * e_max_ * h * h * h / 192.0;
-  const double cw_fac = hg.warp * ks * g_max_ * h * h * h / 12.0;
+  const double cw_fac = hg.warp * ks * g_max_ * h / 6.0; // x A B.B: transverse-shear scale
   const double g13s = 0.5 * (shear_g13_ + shear_g23_), g13d = 0.5 * (shear_g13_ - shear_g23_);
   const bool fabric = material_.kind == MaterialKind::fabric58;
   std::uint8_t* failed = fabric ? fabric_state_.failed.data() : pfailed_.data();
@@ -535,9 +536,10 @@ void ShellSolver::compute_forces(double dt) {
         gam_[2 * e] += gxz * dt;
         gam_[2 * e + 1] += gyz * dt;
 
-        // Hourglass (Flanagan-Belytschko shape vector, Belytschko-Tsay stiffness form). On a
+        // Hourglass (Flanagan-Belytschko shape vector, stiffness form; docs/shell.md). On a
         // warped element a rigid rotation about e1/e2 moves the off-plane nodes in-plane; that
-        // part (rotation from the w gradient times the warp offset) is removed first.
+        // part (rotation from the w gradient times the warp offset) is removed first. The w rate
+        // is taken against the rotations so that constant-curvature fields do not load it.
         double wr1 = 0.0, wr2 = 0.0;
         for (int i = 0; i < 4; ++i) wr1 += s.b2[i] * vl[i][2], wr2 -= s.b1[i] * vl[i][2];
         double qd[5] = {0, 0, 0, 0, 0}, bb = 0.0;
@@ -546,12 +548,13 @@ void ShellSolver::compute_forces(double dt) {
           const double zl = dot3(s.e3, X[i]) - dot3(s.e3, xc);
           qd[0] += s.g[i] * (vl[i][0] - wr2 * zl);
           qd[1] += s.g[i] * (vl[i][1] + wr1 * zl);
-          qd[2] += s.g[i] * vl[i][2];
+          qd[2] += s.g[i] * (vl[i][2] - 0.5 * (yl[i] * wl[i][0] - xl[i] * wl[i][1]));
+          s.xl[i] = xl[i], s.yl[i] = yl[i];
           qd[3] += s.g[i] * wl[i][0];
           qd[4] += s.g[i] * wl[i][1];
           bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
         }
-        const double cst[5] = {cm_fac * s.area * bb, cm_fac * s.area * bb, cw_fac * bb,
+        const double cst[5] = {cm_fac * s.area * bb, cm_fac * s.area * bb, cw_fac * s.area * bb,
                                cb_fac * s.area * bb, cb_fac * s.area * bb};
         double* Q = &hgq_[5 * e];
         double de = 0.0;
@@ -632,8 +635,10 @@ void ShellSolver::compute_forces(double dt) {
           const double fx = A * (b1 * N[0] + b2 * N[2]) + Q[0] * g;
           const double fy = A * (b2 * N[1] + b1 * N[2]) + Q[1] * g;
           const double fz = A * (b1 * Qx + b2 * Qy) + Q[2] * g;
-          const double mx = A * (-b2 * M[1] - b1 * M[2] - 0.25 * Qy) + Q[3] * g;
-          const double my = A * (b1 * M[0] + b2 * M[2] + 0.25 * Qx) + Q[4] * g;
+          const double mx =
+              A * (-b2 * M[1] - b1 * M[2] - 0.25 * Qy) + Q[3] * g - 0.5 * Q[2] * g * s.yl[i];
+          const double my =
+              A * (b1 * M[0] + b2 * M[2] + 0.25 * Qx) + Q[4] * g + 0.5 * Q[2] * g * s.xl[i];
           const int n = qn[i];
           const double v[6] = {vx_[n], vy_[n], vz_[n], wx_[n], wy_[n], wz_[n]};
           double f[6];

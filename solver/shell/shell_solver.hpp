@@ -56,7 +56,7 @@ struct ShellSection {
 struct HourglassParams {
   double membrane = 0.05; ///< r_m
   double bending = 0.05;  ///< r_theta
-  double warp = 0.05;     ///< r_w (out-of-plane w mode)
+  double warp = 1.0;      ///< r_w (w mode against the rotations; 1 = transverse-shear value)
 };
 
 struct ShellOptions {
