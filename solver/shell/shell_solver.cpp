@@ -110,6 +110,22 @@ ElasticMaterial ElasticMaterial::isotropic(double e_Pa, double nu, double rho_kg
   return m;
 }
 
+ShellSection section_from(const TargetConfig& target) {
+  ShellSection s;
+  s.thickness_m = target.thickness_m;
+  s.layer_angles_deg = target.layer_angles_deg;
+  if (s.layer_angles_deg.empty()) s.layer_angles_deg.assign(std::max(1, target.layers), 0.0);
+  s.points = static_cast<int>(s.layer_angles_deg.size());
+  return s;
+}
+
+ShellMaterial material_from(const TargetConfig& target) {
+  ShellMaterial m;
+  m.kind = MaterialKind::fabric58;
+  m.fabric = target.resolved;
+  return m;
+}
+
 void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   x.assign(n, 0.0);
   w.assign(n, 0.0);

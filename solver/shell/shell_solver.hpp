@@ -233,6 +233,11 @@ private:
   std::vector<int> fixed_nodes_; ///< nodes with any constrained DOF (reaction bookkeeping)
 };
 
+/// The laminate of a case: thickness, one Gauss point per layer, the layer angles.
+ShellSection section_from(const TargetConfig& target);
+/// The target's resolved Fabric58 card as a shell material.
+ShellMaterial material_from(const TargetConfig& target);
+
 /// Gauss-Legendre points and weights on [-1, 1].
 void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w);
 

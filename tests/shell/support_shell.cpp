@@ -41,6 +41,29 @@ std::pair<double, double> clamped_plate_pressure_alpha(int n) {
   return {w * D / (q * a * a * a * a), e.hourglass / e.internal};
 }
 
+std::pair<double, double> pinched_cylinder(int n) {
+  // Octant: phi in [0, 90 deg] from the loaded generator, y from the loaded section (y = 0) to a
+  // diaphragm (y = L/2). Symmetry planes x = 0 (phi = 0), z = -R (phi = 90 deg), y = 0.
+  ShellMesh mesh = roof_mesh(300.0, 300.0, 90.0, n, n);
+  ShellOptions opt;
+  opt.kinetic_damping = true;
+  ShellSolver s(mesh, single_layer(3.0, 2), isotropic(3e6, 0.3, 1.0), opt);
+  s.fix("phi0", mesh.find_set("crown")->nodes, dof_x | dof_ry | dof_rz);
+  s.fix("phi90", mesh.find_set("free_edge")->nodes, dof_z | dof_rx | dof_ry);
+  s.fix("midspan", mesh.find_set("midspan")->nodes, dof_y | dof_rx | dof_rz);
+  s.fix("diaphragm", mesh.find_set("diaphragm")->nodes, dof_x | dof_z);
+  s.add_nodal_force(0, {0.0, 0.0, -0.25}); // a quarter of the unit load, radially inwards
+  double last = 0;
+  for (int block = 0; block < 2000; ++block) {
+    for (int i = 0; i < 500; ++i) s.step();
+    const double w = -(s.nz_[0] - s.z0_[0]);
+    if (block > 5 && std::abs(w - last) < 1e-6 * std::abs(w)) break;
+    last = w;
+  }
+  const Energies e = s.energies();
+  return {-(s.nz_[0] - s.z0_[0]), e.hourglass / e.internal};
+}
+
 ShellMesh patch_mesh() {
   ShellMesh m;
   m.x = {0.0, 0.24, 0.24, 0.0, 0.04, 0.18, 0.16, 0.08};

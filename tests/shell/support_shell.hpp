@@ -18,6 +18,11 @@ ShellMaterial isotropic(double E, double nu, double rho);
 /// internal energy ratio.
 std::pair<double, double> clamped_plate_pressure_alpha(int n);
 
+/// Pinched cylinder with rigid diaphragms (R = 300, L = 600, t = 3, E = 3e6, nu = 0.3, two unit
+/// radial loads), one eighth on an n x n mesh, dynamic relaxation (kinetic damping); returns the
+/// radial displacement under the load and the hourglass to internal energy ratio.
+std::pair<double, double> pinched_cylinder(int n);
+
 /// MacNeal-Harder membrane patch 0.24 x 0.12: 4 corner nodes (0..3), 4 interior (4..7), 5 quads.
 ShellMesh patch_mesh();
 

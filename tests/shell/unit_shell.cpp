@@ -268,3 +268,44 @@ TEST(ShellUnit, FrameHasTheDocumentedFields) {
   EXPECT_NE(h.find("reaction_left_Fx"), nullptr);
   EXPECT_NE(h.find("energy_error"), nullptr);
 }
+
+TEST(ShellUnit, MovingDecayingPressurePatch) {
+  // Nodes held: the summed pressure force is p0 exp(-t / tau) times the area of the elements
+  // whose centre lies within the radius of the moving centre c(t) = c0 + v t, along -z.
+  ShellMesh mesh = structured_rectangle(-0.1, -0.1, 0.2, 0.2, 20, 20);
+  ShellOptions opt;
+  opt.dt_fixed_s = 1e-6;
+  ShellSolver s(mesh, section(0.002, 2), steel(), opt);
+  std::vector<int> all(s.num_nodes());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  s.fix("all", all, dof_all);
+  PressureLoad p;
+  p.magnitude_Pa = 1e6;
+  p.decay_time_s = 5e-5;
+  p.radius_m = 0.03;
+  p.centre_velocity_m_s = {1000.0, 0.0, 0.0};
+  s.add_pressure(p);
+  for (int i = 0; i < 40; ++i) s.step();
+  const double t = s.time(), cx = 1000.0 * t;
+  double area = 0;
+  for (std::size_t e = 0; e < s.num_elements(); ++e) {
+    double x = 0, y = 0;
+    for (int n : s.quads_[e]) x += 0.25 * mesh.x[n], y += 0.25 * mesh.y[n];
+    if ((x - cx) * (x - cx) + y * y <= 0.03 * 0.03) area += 0.01 * 0.01;
+  }
+  double fz = 0, fx = 0;
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) fz += s.fext_[3 * n + 2], fx += s.fext_[3 * n];
+  EXPECT_NEAR(t, 40e-6, 1e-15);
+  EXPECT_GT(area, 0.0);
+  EXPECT_NEAR(fz, -1e6 * std::exp(-t / 5e-5) * area, 1e-9 * std::abs(fz));
+  EXPECT_NEAR(fx, 0.0, 1e-9 * std::abs(fz));
+}
+
+TEST(ShellUnit, CaseLaminateMapsToSectionAndMaterial) {
+  TargetConfig target;
+  target.layer_angles_deg = {0, 60, -60};
+  const ShellSection sec = section_from(target);
+  EXPECT_EQ(sec.points, 3);
+  EXPECT_DOUBLE_EQ(sec.thickness_m, target.thickness_m);
+  EXPECT_EQ(material_from(target).kind, MaterialKind::fabric58);
+}

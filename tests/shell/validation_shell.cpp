@@ -1,4 +1,4 @@
-// Longer shell checks (ctest label validation): the finer clamped-plate pressure case.
+// Longer shell checks (ctest label validation): finer meshes of verification cases.
 #include "support_shell.hpp"
 
 #include <cstdio>
@@ -11,5 +11,13 @@ TEST(ShellValidation, ClampedPlateUniformPressure40) {
               "%.2e\n",
               alpha, 100 * (alpha / 0.00126 - 1), hg);
   EXPECT_NEAR(alpha / 0.00126, 1.0, 0.03);
+  EXPECT_LT(hg, 0.05);
+}
+
+TEST(ShellValidation, PinchedCylinder32) {
+  const auto [w, hg] = si::shell::test::pinched_cylinder(32);
+  std::printf("[pinched cylinder 32x32] w = %.5e (ratio %.4f), hourglass/internal %.2e\n", w,
+              w / 1.82488e-5, hg);
+  EXPECT_NEAR(w / 1.82488e-5, 1.0, 0.02);
   EXPECT_LT(hg, 0.05);
 }

@@ -227,6 +227,21 @@ TEST(ShellVerification, ScordelisLoRoof) {
   }
 }
 
+TEST(ShellVerification, PinchedCylinder) {
+  // Radial displacement under the load 1.82488e-5 (32 x 32: validation_shell.cpp).
+  double prev = 1e9;
+  for (int n : {8, 16}) {
+    const auto [w, hg] = test::pinched_cylinder(n);
+    const double err = std::abs(w / 1.82488e-5 - 1);
+    std::printf("[pinched cylinder %dx%d] w = %.5e (ratio %.4f), hourglass/internal %.2e\n", n, n,
+                w, w / 1.82488e-5, hg);
+    EXPECT_LT(err, prev);
+    EXPECT_LT(hg, 0.05);
+    prev = err;
+  }
+  EXPECT_LT(prev, 0.05);
+}
+
 TEST(ShellVerification, CurvedTubeBendsAsABeam) {
   // Curved facets in membrane shear and hoop action: a long thin tube (R = 1, L = 20, t = 0.02,
   // nu = 0) on end diaphragms under its weight q per area deflects as a Timoshenko beam,
