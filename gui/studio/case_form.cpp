@@ -116,7 +116,17 @@ CaseForm::CaseForm(QWidget* parent) : QWidget(parent) {
   add_check(out, "output.frames", tr("Write frames"));
   add_check(out, "output.images", tr("Render images"));
   add_text(out, "output.fields", tr("Fields (empty = all)"));
+  build_material_groups(top);
   top->addStretch();
+  // A new material name loads that material's card into the form.
+  for (const char* k : {"projectile.material", "target.material"})
+    connect(findChild<QLineEdit*>(k), &QLineEdit::editingFinished, this, [this] {
+      try {
+        set_case(to_case());
+      } catch (const std::exception&) {
+        // reported when the case is validated (Run / Save)
+      }
+    });
 
   set_case(default_case());
 }
@@ -179,36 +189,40 @@ QWidget* CaseForm::field(const QString& key) const {
   return findChild<QWidget*>(key);
 }
 
-double CaseForm::d(const char* key) const {
+double CaseForm::d(const QString& key) const {
   auto* w = findChild<QDoubleSpinBox*>(key);
+  // An untouched field gives back the exact SI value it was set to (the display rounds it).
+  if (w->value() == w->property("si_shown").toDouble()) return w->property("si_value").toDouble();
   return w->value() / w->property(kScale).toDouble();
 }
-int CaseForm::i(const char* key) const {
+int CaseForm::i(const QString& key) const {
   return findChild<QSpinBox*>(key)->value();
 }
-int CaseForm::combo(const char* key) const {
+int CaseForm::combo(const QString& key) const {
   return findChild<QComboBox*>(key)->currentIndex();
 }
-QString CaseForm::text(const char* key) const {
+QString CaseForm::text(const QString& key) const {
   return findChild<QLineEdit*>(key)->text().trimmed();
 }
-bool CaseForm::check(const char* key) const {
+bool CaseForm::check(const QString& key) const {
   return findChild<QCheckBox*>(key)->isChecked();
 }
-void CaseForm::set_d(const char* key, double v) {
+void CaseForm::set_d(const QString& key, double v) {
   auto* w = findChild<QDoubleSpinBox*>(key);
   w->setValue(v * w->property(kScale).toDouble());
+  w->setProperty("si_value", v);
+  w->setProperty("si_shown", w->value());
 }
-void CaseForm::set_i(const char* key, int v) {
+void CaseForm::set_i(const QString& key, int v) {
   findChild<QSpinBox*>(key)->setValue(v);
 }
-void CaseForm::set_combo(const char* key, int index) {
+void CaseForm::set_combo(const QString& key, int index) {
   findChild<QComboBox*>(key)->setCurrentIndex(index);
 }
-void CaseForm::set_text(const char* key, const QString& v) {
+void CaseForm::set_text(const QString& key, const QString& v) {
   findChild<QLineEdit*>(key)->setText(v);
 }
-void CaseForm::set_check(const char* key, bool v) {
+void CaseForm::set_check(const QString& key, bool v) {
   findChild<QCheckBox*>(key)->setChecked(v);
 }
 
@@ -268,6 +282,7 @@ void CaseForm::set_case(const si::Case& c) {
   QStringList fields;
   for (const auto& f : c.output.fields) fields << QString::fromStdString(f);
   set_text("output.fields", fields.join(", "));
+  set_materials(c);
 }
 
 si::Case CaseForm::to_case() const {
@@ -290,6 +305,8 @@ si::Case CaseForm::to_case() const {
   p.velocity_m_s = d("projectile.velocity_m_s");
   p.material = text("projectile.material").toStdString();
   if (p.material.empty()) throw si::InputError("", 0, "projectile.material", "must not be empty");
+  get_materials(c); // the cards as edited...
+  // ...unless the material name changed: then its card comes fresh from the material file.
   if (p.material != base_.projectile.material) resolve_projectile_material(c);
   p.resolved.density_kg_m3 = p.density_kg_m3; // one density: the EOS reference density
   p.aim_point_m = {d("projectile.aim_point_m.x"), d("projectile.aim_point_m.y")};

@@ -12,6 +12,7 @@ class QComboBox;
 class QLineEdit;
 class QCheckBox;
 class QFormLayout;
+class QVBoxLayout;
 
 namespace si::studio {
 
@@ -42,16 +43,21 @@ private:
   QLineEdit* add_text(QFormLayout* form, const QString& key, const QString& label);
   QCheckBox* add_check(QFormLayout* form, const QString& key, const QString& label);
 
-  double d(const char* key) const;
-  int i(const char* key) const;
-  int combo(const char* key) const;
-  QString text(const char* key) const;
-  bool check(const char* key) const;
-  void set_d(const char* key, double v);
-  void set_i(const char* key, int v);
-  void set_combo(const char* key, int index);
-  void set_text(const char* key, const QString& v);
-  void set_check(const char* key, bool v);
+  // Resolved material cards (case_form_materials.cpp): editable, written inline by case_to_toml.
+  void build_material_groups(QVBoxLayout* top);
+  void set_materials(const si::Case& c);
+  void get_materials(si::Case& c) const;
+
+  double d(const QString& key) const;
+  int i(const QString& key) const;
+  int combo(const QString& key) const;
+  QString text(const QString& key) const;
+  bool check(const QString& key) const;
+  void set_d(const QString& key, double v);
+  void set_i(const QString& key, int v);
+  void set_combo(const QString& key, int index);
+  void set_text(const QString& key, const QString& v);
+  void set_check(const QString& key, bool v);
 
   si::Case base_; ///< keeps what the form does not show (resolved material cards, source file)
 };

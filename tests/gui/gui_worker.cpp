@@ -1,5 +1,6 @@
 // The worker: a run in a QThread reports progress and frames through queued signals, pauses,
 // cancels promptly and leaves a readable histories.csv; the case form rejects bad input.
+#include "io/case_file.hpp"
 #include "io/history_io.hpp"
 #include "io/results_reader.hpp"
 #include "studio/case_form.hpp"
@@ -13,6 +14,7 @@
 #include <QTest>
 #include <QThread>
 #include <gtest/gtest.h>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace si::studio;
@@ -141,6 +143,55 @@ TEST(CaseForm, RoundTripsEveryFieldItShows) {
   EXPECT_EQ(back.euler.symmetry, si::Symmetry::half);
   EXPECT_EQ(back.target.springs.directions, "xyz");
   EXPECT_EQ(back.output.fields, c.output.fields);
+}
+
+TEST(CaseForm, ShowsEveryFieldOfTheShippedCasesIncludingMaterialCards) {
+  // The form gives back exactly the case it was given: same resolved TOML, every key.
+  for (const char* name : {"plate_154_coarse.toml", "wilbeck_117_coarse.toml",
+                           "halfring_side_130_coarse.toml", "plate_springs_154_coarse.toml"}) {
+    const si::Case c = load_case_file(fs::path(SI_SOURCE_DIR) / "resources/cases" / name);
+    CaseForm form;
+    form.set_case(c);
+    EXPECT_EQ(si::io::case_to_toml(form.to_case()), si::io::case_to_toml(c)) << name;
+  }
+  // Every key of the resolved TOML has an input named after it.
+  CaseForm shown;
+  std::istringstream toml(si::io::case_to_toml(
+      load_case_file(fs::path(SI_SOURCE_DIR) / "resources/cases/plate_springs_154_coarse.toml")));
+  std::string line, section;
+  int keys = 0;
+  while (std::getline(toml, line)) {
+    line = line.substr(0, line.find('#'));
+    if (line.find_first_not_of(' ') == std::string::npos) continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    std::string k = line.substr(0, line.find_first_of(" ="));
+    if (k == "name" || (k == "type" && section.size() > 8 &&
+                        section.compare(section.size() - 8, 8, "resolved") == 0))
+      continue; // the run name has its own input; material names and types are not edited here
+    std::string full = section + "." + k;
+    if (full == "projectile.resolved.eos.type") full = "projectile.resolved.eos.kind";
+    // One density: the EOS reference density is projectile.density_kg_m3 (case reader's rule).
+    if (full == "projectile.resolved.density_kg_m3") full = "projectile.density_kg_m3";
+    if (k == "aim_point_m" || k == "cells") full += ".x";
+    ++keys;
+    EXPECT_NE(shown.field(QString::fromStdString(full)), nullptr) << "no input for " << full;
+  }
+  EXPECT_GT(keys, 80);
+
+  // An edited card value travels through save and load.
+  CaseForm form;
+  form.set_case(load_case_file(fs::path(SI_SOURCE_DIR) / "resources/cases/plate_154_coarse.toml"));
+  form.field("target.resolved.xt")->setProperty("value", 700.0); // MPa
+  form.field("projectile.resolved.eos.c0")->setProperty("value", -0.5);
+  const auto file = fresh_dir("form_card") / "edited.toml";
+  fs::create_directories(file.parent_path());
+  save_case_file(form.to_case(), file);
+  const si::Case back = load_case_file(file);
+  EXPECT_DOUBLE_EQ(back.target.resolved.xt, 700e6);
+  EXPECT_DOUBLE_EQ(back.projectile.resolved.eos.polynomial.c[0], -0.5e6);
 }
 
 TEST(CaseForm, RejectsABadFieldWithAMessageNamingIt) {
