@@ -33,6 +33,7 @@ struct ElemScratch {
   double area;               // in-plane (projected) area, m^2
   double area_true;          // |r31 x r42| / 2
   double lmax;               // longest edge, m
+  double v[4][6];            // nodal velocities (translations, rotations), global
   double dehg;               // hourglass energy increment, J
 };
 
@@ -459,13 +460,15 @@ void ShellSolver::compute_forces(double dt) {
               : bad)
   {
     std::vector<ElemScratch> es(chunk);
-    std::vector<double> buf(6 * chunk * npt);
+    std::vector<double> buf(8 * chunk * npt);
     double* m11 = buf.data();
     double* m22 = m11 + chunk * npt;
     double* m12 = m22 + chunk * npt;
     double* s11 = m12 + chunk * npt;
     double* s22 = s11 + chunk * npt;
     double* s12 = s22 + chunk * npt;
+    double* c2t = s12 + chunk * npt; // cos 2 theta, sin 2 theta of each point's material axes
+    double* s2t = c2t + chunk * npt;
 
 #pragma omp for schedule(static)
     for (long long c = 0; c < nchunks; ++c) {
@@ -488,6 +491,7 @@ void ShellSolver::compute_forces(double dt) {
           X[i][0] = nx_[n], X[i][1] = ny_[n], X[i][2] = nz_[n];
           V[i][0] = vx_[n], V[i][1] = vy_[n], V[i][2] = vz_[n];
           W[i][0] = wx_[n], W[i][1] = wy_[n], W[i][2] = wz_[n];
+          for (int k = 0; k < 3; ++k) s.v[i][k] = V[i][k], s.v[i][3 + k] = W[i][k];
         }
         double r31[3], r42[3], s1[3], xc[3];
         for (int k = 0; k < 3; ++k) {
@@ -561,7 +565,8 @@ void ShellSolver::compute_forces(double dt) {
         double qd[5] = {0, 0, 0, 0, 0}, bb = 0.0;
         for (int i = 0; i < 4; ++i) {
           s.g[i] = kHg[i] - hx * s.b1[i] - hy * s.b2[i];
-          const double zl = dot3(s.e3, X[i]) - dot3(s.e3, xc);
+          const double d[3] = {X[i][0] - xc[0], X[i][1] - xc[1], X[i][2] - xc[2]};
+          const double zl = dot3(s.e3, d);
           qd[0] += s.g[i] * (vl[i][0] - wr2 * zl);
           qd[1] += s.g[i] * (vl[i][1] + wr1 * zl);
           qd[2] += s.g[i] * (vl[i][2] - 0.5 * (yl[i] * wl[i][0] - xl[i] * wl[i][1]));
@@ -594,6 +599,8 @@ void ShellSolver::compute_forces(double dt) {
           exy += (gxy + z * kxy) * dt;
           const double C = cf * cos2a_[k] - sf * sin2a_[k];
           const double S = sf * cos2a_[k] + cf * sin2a_[k];
+          c2t[l * npt + k] = C;
+          s2t[l * npt + k] = S;
           const double mm = 0.5 * (exx + eyy), dd = 0.5 * (exx - eyy);
           pe11[k] = mm + dd * C + 0.5 * exy * S;
           pe22[k] = mm - dd * C - 0.5 * exy * S;
@@ -614,13 +621,11 @@ void ShellSolver::compute_forces(double dt) {
         if (eroded_[e]) continue;
         const ElemScratch& s = es[l];
         if (!(s.area > 0.0)) continue;
-        const double cf = cos2f_[e], sf = sin2f_[e];
         double N[3] = {0, 0, 0}, M[3] = {0, 0, 0}, gs[3] = {0, 0, 0};
         int nfail = 0;
         for (int k = 0; k < npt; ++k) {
           const std::size_t p = l * npt + k;
-          const double C = cf * cos2a_[k] - sf * sin2a_[k];
-          const double S = sf * cos2a_[k] + cf * sin2a_[k];
+          const double C = c2t[p], S = s2t[p];
           const double sm = 0.5 * (s11[p] + s22[p]), sd = 0.5 * (s11[p] - s22[p]);
           const double sxx = sm + sd * C - s12[p] * S;
           const double syy = sm - sd * C + s12[p] * S;
@@ -655,8 +660,7 @@ void ShellSolver::compute_forces(double dt) {
               A * (-b2 * M[1] - b1 * M[2] - 0.25 * Qy) + Q[3] * g - 0.5 * Q[2] * g * s.yl[i];
           const double my =
               A * (b1 * M[0] + b2 * M[2] + 0.25 * Qx) + Q[4] * g + 0.5 * Q[2] * g * s.xl[i];
-          const int n = qn[i];
-          const double v[6] = {vx_[n], vy_[n], vz_[n], wx_[n], wy_[n], wz_[n]};
+          const double* v = s.v[i];
           double f[6];
           for (int k = 0; k < 3; ++k) {
             f[k] = fx * s.e1[k] + fy * s.e2[k] + fz * s.e3[k];
@@ -684,8 +688,7 @@ void ShellSolver::compute_forces(double dt) {
           double* fe = &eext_[12 * e];
           double w = 0.0;
           for (int i = 0; i < 4; ++i) {
-            const int n = qn[i];
-            const double v[3] = {vx_[n], vy_[n], vz_[n]};
+            const double* v = s.v[i];
             for (int k = 0; k < 3; ++k) {
               w += 0.5 * dt * (fe[3 * i + k] + fn[k]) * v[k];
               fe[3 * i + k] = fn[k];
@@ -694,7 +697,7 @@ void ShellSolver::compute_forces(double dt) {
           wext_[e] += w;
         }
 
-        const double dte = s.area / s.lmax / wave_speed_;
+        const double dte = s.area / (s.lmax * wave_speed_);
         dte_[e] = dte;
         if (nfail == npt || (min_dt > 0.0 && dte < min_dt)) {
           eroded_[e] = 1; // removed from forces and step; its nodes keep their mass
