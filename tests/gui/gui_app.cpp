@@ -377,3 +377,24 @@ TEST_F(SolverApp, CancelStopsTheSolverAndKeepsAReadableFolder) {
   EXPECT_EQ(w->results()->frame_count(), frames);
   EXPECT_GT(w->plots()->series_points("wall_force"), 1);
 }
+
+TEST_F(SolverApp, CoupledPlateRunShowsTheShellInDamageColours) {
+  // The coupled solver (run_coupled_case) on plate_154_coarse, first 0.025 ms: 3 frames.
+  ASSERT_TRUE(w->load_case(QString::fromStdString(
+      (fs::path(SI_SOURCE_DIR) / "resources/cases/plate_154_coarse.toml").string())));
+  w->case_form()->field("run.end_time_s")->setProperty("value", 0.025);
+  w->case_form()->field("run.output_interval_s")->setProperty("value", 0.0125);
+  ASSERT_TRUE(run_to_end(120000));
+  ASSERT_EQ(w->results()->frame_count(), 3);
+  const auto f = w->results()->view()->frame();
+  ASSERT_TRUE(f && f->shell);
+  EXPECT_EQ(f->shell->quads.size(), 400u);
+  auto* panel = w->results();
+  ASSERT_TRUE(panel->select_fringe("damage_mean"));
+  panel->findChild<QComboBox*>("viewCombo")->setCurrentIndex(1); // front
+  panel->findChild<QWidget*>("showGelatin")->setProperty("checked", false);
+  const QImage im = panel->view()->image();
+  const int total = im.width() * im.height();
+  EXPECT_GT(damage_pixels(im, panel->view()->colour_bar_box(), 0.0, 1.0), total / 20);
+  EXPECT_GT(w->plots()->series_points("contact_force"), 3);
+}
