@@ -1,6 +1,7 @@
 // Coarse coupled plate runs (plate_154_coarse.toml at 100 and 200 m/s): completes, writes the
 // run folder, conserves energy to a few per cent, and prints the observables for the report.
-// Set SI_COUPLED_VELOCITIES="100,154,200" to choose velocities.
+// Set SI_COUPLED_VELOCITIES="100,154,200" to choose velocities; SI_COUPLED_ELEMENTS (per side),
+// SI_COUPLED_CELL_M (Euler cell) and SI_COUPLED_DT_SAFETY override the case (resolution study).
 #include "driver/coupled_run.hpp"
 #include "io/case_file.hpp"
 #include "io/history_io.hpp"
@@ -37,6 +38,19 @@ TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
     c.projectile.velocity_m_s = v;
     c.name = "plate_coarse_" + std::to_string(static_cast<int>(v));
     c.euler.symmetry = Symmetry::none;
+    if (const char* e = std::getenv("SI_COUPLED_ELEMENTS")) {
+      c.target.elements_per_side = std::stoi(e);
+      c.name += "_e" + std::string(e);
+    }
+    if (const char* h = std::getenv("SI_COUPLED_CELL_M")) {
+      c.euler.cell_size_m = std::stod(h);
+      c.name += "_h" + std::string(h);
+    }
+    if (const char* f = std::getenv("SI_COUPLED_DT_SAFETY")) {
+      c.run.dt_safety = std::stod(f);
+      c.name += "_s" + std::string(f);
+    }
+    c.output.frames = false;
     RunObserver obs;
     const auto dir = std::filesystem::path(SI_BINARY_DIR) / "coupled_runs" / c.name;
     const RunResult r = run_coupled_case(c, dir, obs);
