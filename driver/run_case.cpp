@@ -20,6 +20,10 @@ namespace si::driver {
 
 using euler::FaceBc;
 
+double clear_standoff_m(const Case& c) {
+  return std::max(c.projectile.standoff_m, c.euler.cell_size_m);
+}
+
 RigidPlateModel make_rigid_plate_model(const Case& c) {
   if (c.target.kind != TargetKind::rigid_plate)
     throw InputError(c.source_file, 0, "target.kind",
@@ -37,8 +41,12 @@ RigidPlateModel make_rigid_plate_model(const Case& c) {
   const double R = 0.5 * c.projectile.diameter_m;
   const double lat = R + e.lateral_margin_m;
   const int nlat = static_cast<int>(std::ceil(lat / h - 1e-9));
-  const double height = c.projectile.standoff_m + c.projectile.length_m + e.front_margin_m;
   RigidPlateModel m;
+  m.standoff_m = clear_standoff_m(c);
+  m.t_shift_s = c.projectile.velocity_m_s > 0
+                    ? (m.standoff_m - c.projectile.standoff_m) / c.projectile.velocity_m_s
+                    : 0.0;
+  const double height = m.standoff_m + c.projectile.length_m + e.front_margin_m;
   GridSpec& g = m.grid;
   g.spacing = {h, h, h};
   const bool sym_x = e.symmetry != Symmetry::none, sym_y = e.symmetry == Symmetry::quarter;
@@ -90,9 +98,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::shared_ptr<Frame> make_frame(const euler::EulerSolver& s) {
+std::shared_ptr<Frame> make_frame(const euler::EulerSolver& s, double t_shift) {
   auto fr = std::make_shared<Frame>();
-  fr->time = s.time();
+  fr->time = s.time() - t_shift;
   fr->cycle = s.cycle();
   GridFrame g;
   g.cells = s.grid().cells;
@@ -122,7 +130,7 @@ std::shared_ptr<Frame> make_frame(const euler::EulerSolver& s) {
 // Column indices of the history.
 struct Cols {
   std::size_t t, tn, cyc, dt, p, pn, f, fn, imp, ke, ie, visc, hg, remap, bnd, etot, eerr, mgel,
-      mout, box;
+      mout, box, pz, wz, oz, dz, bal;
 };
 
 Cols add_columns(History& h, const std::string& gel) {
@@ -147,6 +155,13 @@ Cols add_columns(History& h, const std::string& gel) {
   c.mgel = h.add_column("mass_" + gel, "kg");
   c.mout = h.add_column("mass_outflow", "kg");
   c.box = h.add_column("active_cells", "1");
+  // z-momentum balance (full-model equivalents; negative = towards the plate):
+  // m V0 = gelatin + wall impulse + outflow + discarded; the last column is its relative error.
+  c.pz = h.add_column("momentum_z_gelatin", "N s");
+  c.wz = h.add_column("momentum_z_walls", "N s");
+  c.oz = h.add_column("momentum_z_outflow", "N s");
+  c.dz = h.add_column("momentum_z_discarded", "N s");
+  c.bal = h.add_column("momentum_balance_rel", "1");
   return c;
 }
 
@@ -159,7 +174,7 @@ struct Runner {
   History hist;
   Cols col{};
   double rho0 = 0, v0 = 0, area = 0, length = 0, mass_full = 0, e0 = 0;
-  double last_imp = 0, impulse = 0;
+  double last_imp = 0, impulse = 0, t_shift = 0;
   double peak_force = 0;
   Clock::time_point start;
 
@@ -169,11 +184,14 @@ struct Runner {
     sopt.dt_safety = c.run.dt_safety;
     sopt.dt_min_fraction = c.run.dt_min_fraction;
     solver = std::make_unique<euler::EulerSolver>(model.grid, model.materials, model.bc, sopt);
+    t_shift = model.t_shift_s;
     rho0 = c.projectile.density_kg_m3;
     v0 = c.projectile.velocity_m_s;
     length = c.projectile.length_m;
     area = M_PI * 0.25 * c.projectile.diameter_m * c.projectile.diameter_m;
-    const auto frac = projectile_fractions(c, model.grid, opt.use_mesh);
+    Case placed = c; // the nose clear of the wall's cell layer (clear_standoff_m)
+    placed.projectile.standoff_m = model.standoff_m;
+    const auto frac = projectile_fractions(placed, model.grid, opt.use_mesh);
     for (std::size_t i = 0; i < frac.size(); ++i)
       if (frac[i] > 1e-12) solver->set_material(i, 0, std::min(frac[i], 1.0), rho0, 0.0);
     solver->fill_void();
@@ -207,8 +225,12 @@ struct Runner {
     const double q = 0.5 * rho0 * v0 * v0;
     const double et = energy_total();
     const auto lo = s.box_lo(), hi = s.box_hi();
-    hist.append({s.time(),
-                 s.time() * v0 / length,
+    const double t = s.time() - t_shift;
+    const double pz = s.momentum()[2] * sf, wz = T.wall_impulse_N_s[2] * sf,
+                 oz = T.outflow_momentum_N_s[2] * sf, dz = T.discarded_momentum_N_s[2] * sf;
+    const double mv0 = -mass_full * v0;
+    hist.append({t,
+                 t * v0 / length,
                  static_cast<double>(s.cycle()),
                  s.last_dt(),
                  p,
@@ -226,13 +248,19 @@ struct Runner {
                  (et - e0) / e0,
                  s.total_mass(0) * sf,
                  T.outflow_mass_kg[0] * sf,
-                 static_cast<double>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])});
+                 static_cast<double>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]),
+                 pz,
+                 wz,
+                 oz,
+                 dz,
+                 (pz + wz + oz + dz - mv0) / std::abs(mv0)});
   }
 
   template <class OnFrame>
   RunResult loop(OnFrame&& on_frame) {
     RunResult r;
-    const double t_end = opt.end_time_s >= 0 ? opt.end_time_s : cs.run.end_time_s;
+    // The clock of the histories starts with the nose at the case's standoff (t_shift).
+    const double t_end = (opt.end_time_s >= 0 ? opt.end_time_s : cs.run.end_time_s) + t_shift;
     const double out_dt = cs.run.output_interval_s > 0 ? cs.run.output_interval_s : t_end;
     double next_out = 0;
     start = Clock::now();
@@ -257,8 +285,8 @@ struct Runner {
         last_progress = now;
         const double wall = std::chrono::duration<double>(now - start).count();
         Progress pr;
-        pr.time_s = solver->time();
-        pr.end_time_s = t_end;
+        pr.time_s = solver->time() - t_shift;
+        pr.end_time_s = t_end - t_shift;
         pr.cycle = solver->cycle();
         pr.dt_s = solver->last_dt();
         pr.cycles_per_s = wall > 0 ? solver->cycle() / wall : 0;
@@ -268,7 +296,7 @@ struct Runner {
     }
     r.completed = !r.cancelled && solver->time() >= t_end * (1 - 1e-12);
     r.cycles = solver->cycle();
-    r.end_time_s = solver->time();
+    r.end_time_s = solver->time() - t_shift;
     r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
     r.cell_cycles_per_s = r.wall_s > 0 ? cells * r.cycles / r.wall_s : 0;
     return r;
@@ -282,7 +310,8 @@ struct Runner {
     S.set("status", status);
     S.set("target", std::string("rigid_plate"));
     S.set("penetrated", false);
-    S.set("time.end_s", solver->time());
+    S.set("time.end_s", solver->time() - t_shift);
+    S.set("time.shift_s", t_shift);
     S.set("cycles", static_cast<long long>(solver->cycle()));
     S.set("run_time_s", r.wall_s);
     S.set("threads", static_cast<long long>(omp_get_max_threads()));
@@ -305,6 +334,17 @@ struct Runner {
     S.set("energy.error_rel", mt.energy_error_rel);
     S.set("energy.hourglass_J", solver->totals().hourglass_work_J * model.symmetry_factor);
     S.set("energy.initial_J", e0 * model.symmetry_factor);
+    {
+      const auto& T = solver->totals();
+      const double sf = model.symmetry_factor, mv0 = mass_full * v0;
+      // Where the initial z-momentum went, as fractions of m V0 (positive = towards the plate).
+      S.set("momentum.walls_ratio", -T.wall_impulse_N_s[2] * sf / mv0);
+      S.set("momentum.gelatin_ratio", -solver->momentum()[2] * sf / mv0);
+      S.set("momentum.outflow_ratio", -T.outflow_momentum_N_s[2] * sf / mv0);
+      S.set("momentum.discarded_ratio", -T.discarded_momentum_N_s[2] * sf / mv0);
+      if (const auto* b = hist.find("momentum_balance_rel"); b && !b->values.empty())
+        S.set("momentum.balance_rel", b->values.back());
+    }
     const double m_now = solver->total_mass(0) + solver->totals().outflow_mass_kg[0];
     S.set("mass.error_rel", std::abs(m_now * model.symmetry_factor - mass_full) / mass_full);
   }
@@ -349,7 +389,7 @@ RunResult simulate(const Case& c, RunObserver& obs, const SimulateOptions& opt) 
   Runner run(c, obs, opt);
   omp_set_num_threads(threads);
   RunResult r = run.loop([&](const euler::EulerSolver& s) {
-    if (opt.keep_frames) obs.on_frame(make_frame(s));
+    if (opt.keep_frames) obs.on_frame(make_frame(s, run.t_shift));
   });
   run.fill_summary(r, r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"));
   r.history = std::move(run.hist);
@@ -374,7 +414,7 @@ RunResult run_case(const Case& c, const fs::path& out_dir, RunObserver& obs) {
   RunResult r;
   try {
     r = run.loop([&](const euler::EulerSolver& s) {
-      auto fr = make_frame(s);
+      auto fr = make_frame(s, run.t_shift);
       if (writer) writer->write_frame(*fr);
       io::write_history_csv(out_dir / "histories.csv", run.hist);
       obs.on_frame(std::move(fr));

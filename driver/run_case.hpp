@@ -35,7 +35,16 @@ struct RigidPlateModel {
   std::array<euler::FaceBc, 6> bc{};
   std::vector<std::size_t> probe_cells;
   double symmetry_factor = 1;
+  double standoff_m = 0; ///< clear_standoff_m(c): where the nose starts on the grid
+  double t_shift_s = 0; ///< (standoff_m - case standoff) / V0: simulated time = history time + this
 };
+
+/// Nose-to-wall gap the rigid-plate model starts from: the case's standoff, raised to one cell
+/// when it is smaller. A projectile inside the wall's cell layer would put gelatin mass on the
+/// wall nodes, whose normal velocity is zero: that momentum would be lost before the impact
+/// (2.9 % of m V0 with 10 mm cells and a 2 mm standoff). The histories' clock is shifted so that
+/// t = 0 stays the case's start (the nose at the case's standoff), see RigidPlateModel::t_shift_s.
+double clear_standoff_m(const Case& c);
 
 /// Grid and boundaries from the case (margins, cell size, symmetry). InputError for coupled
 /// targets (plate, half-ring: not available yet) and inconsistent set-ups.

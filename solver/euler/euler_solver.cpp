@@ -149,11 +149,17 @@ void EulerSolver::set_velocity_where_mass(double ux, double uy, double uz) {
 void EulerSolver::initialise() {
   compute_nodal_mass();
   update_box();
+  const std::array<double, 3> before = momentum();
   for (std::size_t n = 0; n < nn_; ++n)
     if (!(nmass_[n] > tiny_mass_)) u_[0][n] = u_[1][n] = u_[2][n] = 0.0;
   apply_velocity_bc(false);
+  const std::array<double, 3> after = momentum();
   totals_ = Totals{};
   totals_.outflow_mass_kg.assign(nm_, 0.0);
+  for (int d = 0; d < 3; ++d) {
+    totals_.initial_momentum_N_s[d] = before[d];
+    totals_.discarded_momentum_N_s[d] = before[d] - after[d];
+  }
   cell_pass();
   dt_initial_ = dt_next_;
   initialised_ = true;
@@ -242,12 +248,11 @@ void EulerSolver::apply_velocity_bc(bool tally) {
         ke += 0.5 * nmass_[nd] * un * un;
         u_[d][nd] = 0.0;
       }
+    // At set-up (no tally) the removed momentum is counted as discarded by initialise().
     if (tally) {
       totals_.wall_impulse_N_s[d] += imp;
       totals_.face_impulse_z_N_s[f] += imp;
       totals_.boundary_energy_J += ke;
-    } else {
-      pending_wall_impulse_[f] += imp;
     }
   }
 }

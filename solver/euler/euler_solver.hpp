@@ -44,7 +44,12 @@ struct Totals {
   std::array<double, 3> wall_impulse_N_s{0, 0, 0};            ///< momentum given to walls (sum)
   std::array<double, 6> face_impulse_z_N_s{0, 0, 0, 0, 0, 0}; ///< per face, normal component
   std::array<double, 3> outflow_momentum_N_s{0, 0, 0};
-  std::vector<double> outflow_mass_kg; ///< per material
+  /// Momentum removed without going anywhere: at set-up, the normal velocity of material on
+  /// wall nodes and the velocity of (nearly) massless nodes. Balance: initial momentum =
+  /// momentum() + wall_impulse + outflow_momentum + discarded (docs/euler.md).
+  std::array<double, 3> discarded_momentum_N_s{0, 0, 0};
+  std::array<double, 3> initial_momentum_N_s{0, 0, 0}; ///< before the set-up constraints
+  std::vector<double> outflow_mass_kg;                 ///< per material
 };
 
 class EulerSolver {
@@ -161,7 +166,6 @@ private:
   double time_ = 0, dt_next_ = 0, dt_last_ = 0, dt_initial_ = 0;
   long long cycle_ = 0;
   Totals totals_;
-  std::array<double, 6> pending_wall_impulse_{0, 0, 0, 0, 0, 0};
   double hg_power_ = 0, tiny_mass_ = 0;
   std::size_t dt_cell_ = 0;
   bool initialised_ = false;
