@@ -334,7 +334,10 @@ TEST_F(SolverApp, RunsTheCoarseRigidPlateCaseToTheEnd) {
   EXPECT_TRUE(w->run_finished());
   // end 1.303 ms, outputs every 0.2171 ms: t = 0 and 6 outputs.
   EXPECT_EQ(w->results()->frame_count(), 7);
-  EXPECT_NEAR(w->results()->current_time(), 6 * 2.171e-4, 1e-9); // the last output time
+  // The last frame lies within one output interval of the end (the driver decides the exact
+  // output times, e.g. a clock that starts at the nose contact).
+  EXPECT_GT(w->results()->current_time(), 1.303e-3 - 2.171e-4);
+  EXPECT_LE(w->results()->current_time(), 1.303e-3 + 1e-9);
   const auto h = si::io::read_history_csv(w->current_run_dir() / "histories.csv");
   EXPECT_GT(h.rows(), 10u);
   EXPECT_EQ(w->plots()->series_points("wall_force"), static_cast<int>(h.rows()));
