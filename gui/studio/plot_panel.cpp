@@ -42,6 +42,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     c.chart = new QChart();
     c.chart->setTitle(tr(titles[i]));
     c.chart->legend()->setAlignment(Qt::AlignBottom);
+    c.chart->legend()->setShowToolTips(true); // full names where the legend truncates
     QFont legend_font = c.chart->legend()->font();
     legend_font.setPointSizeF(legend_font.pointSizeF() * 0.8);
     c.chart->legend()->setFont(legend_font);
@@ -102,6 +103,7 @@ void PlotPanel::add_history(const si::History& h, const QString& label) {
     // The legend shows short names; objectName keeps the column name for lookups.
     QString shown = name;
     if (g == PlotGroup::energy) shown.replace("energy_", "");
+    if (g == PlotGroup::reaction) shown.replace("reaction_", "");
     s->setName(shown);
     s->setObjectName(name);
     QList<QPointF> pts;
@@ -124,6 +126,13 @@ void PlotPanel::add_history(const si::History& h, const QString& label) {
     c.chart->addSeries(s);
     s->attachAxis(c.x);
     s->attachAxis(c.y);
+    // Clicking a legend entry hides or shows its curve (the energy chart has a dozen).
+    for (auto* marker : c.chart->legend()->markers(s))
+      connect(marker, &QLegendMarker::clicked, s, [s, marker] {
+        s->setVisible(!s->isVisible());
+        marker->setVisible(true); // hiding the series hides its marker too
+        marker->setLabelBrush(s->isVisible() ? Qt::black : Qt::gray);
+      });
     const double tmax = t->values.empty() ? 1e-3 : t->values.back();
     c.xmax_ms = std::max(c.xmax_ms, tmax * 1e3);
     c.x->setRange(0, c.xmax_ms > 0 ? c.xmax_ms : 1.0);
