@@ -138,13 +138,16 @@ void add_calibrate_command(CLI::App& app) {
     std::vector<double> x0 =
         free_c ? std::vector<double>{0.184, 1.18, 5.0} : std::vector<double>{440.0, 3.7};
     const Case probe = base;
-    if (free_c) {
-      const auto& pc = probe.projectile.resolved.eos.polynomial.c;
-      if (pc[1] > 0) x0 = {pc[1] / 1e9, pc[2] / 1e9, pc[3] / 1e9};
+    // Start from the case's current constants (a re-calibration after a solver change).
+    if (const auto& pc = probe.projectile.resolved.eos.polynomial.c; pc[1] > 0) {
+      if (free_c)
+        x0 = {pc[1] / 1e9, pc[2] / 1e9, pc[3] / 1e9};
+      else
+        x0 = {std::sqrt(pc[1] / rho0), 0.5 * (pc[2] / pc[1] + 1.0)};
     }
     const std::size_t n = x0.size();
     std::vector<std::vector<double>> sx(n + 1, x0);
-    for (std::size_t i = 0; i < n; ++i) sx[i + 1][i] *= 1.12;
+    for (std::size_t i = 0; i < n; ++i) sx[i + 1][i] *= 1.06;
     std::vector<double> fx(n + 1);
     int evals = 0;
     auto f = [&](const std::vector<double>& x) {

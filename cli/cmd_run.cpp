@@ -96,6 +96,11 @@ void add_run_command(CLI::App& app) {
         "  impulse {:.2f} N s = {:.3f} m V0, load ends at t_N = {:.2f}, peak force {:.1f} kN\n",
         num<double>(s, "impulse.N_s"), num<double>(s, "impulse.ratio_to_mV0"),
         num<double>(s, "load_end_t_N"), num<double>(s, "force.peak_N") / 1e3);
+    fmt::print("  z-momentum of m V0: plate {:.4f} + gelatin still moving {:.4f} + out of the grid "
+               "{:.4f} + discarded {:.1e} (balance error {:.1e})\n",
+               num<double>(s, "momentum.walls_ratio"), num<double>(s, "momentum.gelatin_ratio"),
+               num<double>(s, "momentum.outflow_ratio"), num<double>(s, "momentum.discarded_ratio"),
+               num<double>(s, "momentum.balance_rel"));
     fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n",
                num<double>(s, "energy.error_rel"), num<double>(s, "mass.error_rel"), dir.string());
   });

@@ -1110,7 +1110,7 @@ void EulerSolver::update_parallel() {
   // same either way because every kernel is a gather).
   const long long cells =
       static_cast<long long>(hi_[0] - lo_[0]) * (hi_[1] - lo_[1]) * (hi_[2] - lo_[2]);
-  par_ = cells >= 4096 && (hi_[2] - lo_[2]) >= 2;
+  par_ = cells >= std::max(opt_.parallel_min_cells, 1LL) && (hi_[2] - lo_[2]) >= 2;
 }
 
 void EulerSolver::update_box_within() {

@@ -32,6 +32,10 @@ struct SolverOptions {
   bool ke_to_internal = true;    ///< put the kinetic energy the momentum remap removes into heat
   double dt_min_fraction = 1e-3; ///< abort when dt < this x initial dt
   int active_margin = 3;         ///< cells kept around the material's bounding box
+  /// Active boxes smaller than this run on one thread: each cycle has ~30 parallel regions and
+  /// on a shared machine a descheduled thread stalls every barrier (the 28k-cell 117 m/s case
+  /// took 72 s on 2 contended threads, 7 s on 1).
+  long long parallel_min_cells = 131072;
 };
 
 /// Running totals (SI) over the run, for histories and balances.

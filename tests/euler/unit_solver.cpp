@@ -20,13 +20,13 @@ MaterialModel gel() {
   return m;
 }
 
-EulerSolver random_box(unsigned seed) {
+EulerSolver random_box(unsigned seed, SolverOptions opt = {}) {
   si::GridSpec g;
   g.cells = {16, 16, 18};
   g.spacing = {0.004, 0.004, 0.004};
   std::array<FaceBc, 6> bc{FaceBc::wall,    FaceBc::outflow, FaceBc::wall,
                            FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
-  EulerSolver s(g, {gel(), void_material()}, bc);
+  EulerSolver s(g, {gel(), void_material()}, bc, opt);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0, 1);
   const auto f = sphere_fractions(g, {0.03, 0.03, 0.04}, 0.025, 3);
@@ -47,7 +47,9 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
   std::vector<double> r[2];
   for (int t = 0; t < 2; ++t) {
     omp_set_num_threads(t + 1);
-    EulerSolver s = random_box(7);
+    SolverOptions opt;
+    opt.parallel_min_cells = 1; // this small box must still run on both threads
+    EulerSolver s = random_box(7, opt);
     for (int it = 0; it < 30; ++it) s.step();
     r[t].assign(s.mass(0).begin(), s.mass(0).end());
     r[t].insert(r[t].end(), s.energy(0).begin(), s.energy(0).end());
