@@ -5,12 +5,26 @@
 #include "support_case.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <string>
 
 namespace fs = std::filesystem;
 using si::test::expect_input_error;
 
 namespace {
+const fs::path kMaterialDir = fs::path(SI_RESOURCE_DIR) / "materials";
+
+// 1-based line of the first line starting with `prefix` (material files are rewritten by
+// `softimpact calibrate`, so their line numbers are looked up rather than fixed).
+int line_of(const fs::path& file, const std::string& prefix) {
+  std::ifstream in(file);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.rfind(prefix, 0) == 0) return n;
+  return -1;
+}
+
 void parse(const std::string& text) {
   si::io::parse_case(text, "bad.toml", fs::path(SI_RESOURCE_DIR) / "cases");
 }
@@ -155,10 +169,11 @@ TEST(CaseErrors, ErrorInsideAMaterialFileNamesThatFile) {
 
 TEST(CaseErrors, MaterialOfTheWrongTypeIsRejected) {
   expect_input_error([] { parse("[projectile]\nmaterial = \"triax_table1\"\n"); },
-                     "triax_table1.toml", 11, "material.type",
-                     {"a null material is expected", "\"fabric58\""});
+                     "triax_table1.toml", line_of(kMaterialDir / "triax_table1.toml", "type ="),
+                     "material.type", {"a null material is expected", "\"fabric58\""});
   expect_input_error([] { parse("[target]\nmaterial = \"gelatin_wilbeck\"\n"); },
-                     "gelatin_wilbeck.toml", 8, "material.type",
+                     "gelatin_wilbeck.toml",
+                     line_of(kMaterialDir / "gelatin_wilbeck.toml", "type ="), "material.type",
                      {"a fabric58 material is expected", "\"null\""});
 }
 

@@ -59,7 +59,9 @@ TEST(CaseFile, Plate154HasThePaperValues) {
   EXPECT_EQ(c.projectile.velocity_m_s, 154.0);
   EXPECT_EQ(c.projectile.density_kg_m3, 960.0);
   EXPECT_EQ(c.projectile.resolved.density_kg_m3, 960.0); // one density: initial = rho0
-  EXPECT_EQ(c.projectile.resolved.eos.polynomial.c[1], 1.8392e8);
+  const si::NullMaterial gelatin =
+      si::io::load_null_material(kResources / "materials" / "gelatin_wilbeck.toml");
+  EXPECT_EQ(c.projectile.resolved.eos.polynomial.c, gelatin.eos.polynomial.c);
   EXPECT_EQ(c.target.kind, si::TargetKind::plate);
   EXPECT_EQ(c.target.elements_per_side, 100);
   EXPECT_EQ(c.target.resolved.ea, 45.02e9);

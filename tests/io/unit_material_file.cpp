@@ -3,6 +3,7 @@
 #include "io/material_file.hpp"
 #include "support_case.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
 
@@ -36,16 +37,22 @@ TEST(MaterialFile, TriaxTable1IsTable1OfThePaper) {
   EXPECT_GT(m.erods, 0.0); // erosion on (an assumption, documented in the file)
 }
 
-TEST(MaterialFile, GelatinWilbeckFollowsTheEffectiveHugoniot) {
+// `softimpact calibrate` rewrites gelatin_wilbeck.toml, so the constants are not fixed here; what
+// must hold is that they come from one linear Hugoniot Us = c0 + k up through
+// C1 = rho0 c0^2, C2 = (2k - 1) C1, C3 = (k - 1)(3k - 1) C1, with a physical (c0, k).
+TEST(MaterialFile, GelatinWilbeckFollowsALinearHugoniot) {
   const si::NullMaterial m = si::io::load_null_material(kMaterials / "gelatin_wilbeck.toml");
-  const double rho0 = 950.0, c0 = 440.0, k = 3.7;
-  const double c1 = rho0 * c0 * c0;
+  const double rho0 = 950.0;
   EXPECT_EQ(m.density_kg_m3, rho0);
   EXPECT_EQ(m.eos.kind, si::EosKind::linear_polynomial);
   const auto& c = m.eos.polynomial.c;
-  EXPECT_DOUBLE_EQ(c[1], c1);
-  EXPECT_DOUBLE_EQ(c[2], (2 * k - 1) * c1);
-  EXPECT_DOUBLE_EQ(c[3], (k - 1) * (3 * k - 1) * c1);
+  const double c0 = std::sqrt(c[1] / rho0);
+  const double k = (c[2] / c[1] + 1.0) / 2.0;
+  EXPECT_GT(c0, 300.0);
+  EXPECT_LT(c0, 1600.0);
+  EXPECT_GT(k, 1.0);
+  EXPECT_LT(k, 5.0);
+  EXPECT_NEAR(c[3], (k - 1) * (3 * k - 1) * c[1], 1e-9 * c[3]);
   EXPECT_EQ(c[0], 0.0);
   EXPECT_EQ(c[4] + c[5] + c[6], 0.0);
   const si::NullMaterial w = si::io::load_null_material(kMaterials / "gelatin_water_like.toml");
