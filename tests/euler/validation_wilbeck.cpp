@@ -32,6 +32,16 @@ TEST_P(Wilbeck, CalibratedModelMatchesTheory) {
   si::RunObserver obs;
   const auto r = si::driver::simulate(c, obs, opt);
   const auto m = si::driver::rigid_plate_metrics(r.history);
+  auto get = [&](const char* k) {
+    for (const auto& [key, v] : r.summary.entries)
+      if (key == k) return std::get<double>(v);
+    return std::nan("");
+  };
+  // Where m V0 (the model's mass) went: plate, gelatin still moving, out of the grid.
+  std::printf("V0 = %d m/s: momentum of m V0: plate %.4f, gelatin %.4f, outflow %.4f, balance "
+              "error %.1e\n",
+              t.v, get("momentum.walls_ratio"), get("momentum.gelatin_ratio"),
+              get("momentum.outflow_ratio"), get("momentum.balance_rel"));
   std::printf("V0 = %d m/s: peak P_N %.2f (target %.2f, %+.1f %%), plateau %.3f, impulse/mV0 "
               "%.4f, load end t_N %.2f, energy error %.1e, %lld cycles, %.1f s\n",
               t.v, m.peak_P_N, t.peak, 100 * (m.peak_P_N / t.peak - 1), m.plateau_P_N,
@@ -45,7 +55,9 @@ TEST_P(Wilbeck, CalibratedModelMatchesTheory) {
   for (std::size_t i = 0; i < r.history.rows(); ++i)
     out << tn->values[i] << ',' << pn->values[i] << ',' << fn->values[i] << ',' << im->values[i]
         << '\n';
-  EXPECT_NEAR(m.impulse_ratio, 1.0, 0.03);
+  EXPECT_NEAR(m.impulse_ratio, 1.0, 0.03);             // m = rho0 A l (theory)
+  EXPECT_NEAR(get("momentum.walls_ratio"), 1.0, 0.03); // m = the grid's gelatin mass
+  EXPECT_LT(std::abs(get("momentum.balance_rel")), 1e-9);
   EXPECT_NEAR(m.plateau_P_N, 1.0, 0.10);
   EXPECT_NEAR(m.peak_P_N, t.peak, 0.10 * t.peak);
   EXPECT_GT(m.load_end_t_N, 0.85);
