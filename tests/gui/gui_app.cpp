@@ -34,7 +34,13 @@ using namespace si::studio;
 namespace {
 
 const fs::path kCase = fs::path(SI_SOURCE_DIR) / "resources/cases/plate_154_coarse.toml";
-const fs::path kRoot = fs::path(SI_BINARY_DIR) / "tests_gui" / "app";
+// One folder per test: ctest runs the tests of this file in parallel processes, and runs that
+// share a folder would overwrite each other's histories.
+fs::path test_root() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::path(SI_BINARY_DIR) / "tests_gui" / "app" /
+         (std::string(info->test_suite_name()) + "." + info->name());
+}
 
 // Fast synthetic run: 0.4 ms in 0.05 ms outputs = 8 intervals x 4 cycles, 9 frames, 33 rows.
 constexpr int kCyclesPerOutput = 4;
@@ -87,7 +93,7 @@ protected:
   void SetUp() override {
     w = std::make_unique<MainWindow>();
     w->controller()->set_run_function(fast_run());
-    w->set_runs_root(kRoot);
+    w->set_runs_root(test_root());
     w->resize(1280, 800);
     w->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
@@ -228,9 +234,9 @@ TEST_F(App, ABadFieldIsRejectedWithAMessage) {
 
 TEST_F(App, ExportsTheRenderersImageAndThePlottedSeries) {
   ASSERT_TRUE(run_to_end());
-  fs::create_directories(kRoot);
-  const QString png = QString::fromStdString((kRoot / "export.png").string());
-  const QString csv = QString::fromStdString((kRoot / "export.csv").string());
+  fs::create_directories(test_root());
+  const QString png = QString::fromStdString((test_root() / "export.png").string());
+  const QString csv = QString::fromStdString((test_root() / "export.csv").string());
   ASSERT_TRUE(w->export_png(png, 400, 300));
   ASSERT_TRUE(w->export_csv(csv));
   // The PNG is exactly what si_render draws for that frame and those options.
@@ -312,7 +318,7 @@ class SolverApp : public App {
 protected:
   void SetUp() override {
     w = std::make_unique<MainWindow>();
-    w->set_runs_root(kRoot);
+    w->set_runs_root(test_root());
     w->resize(1280, 800);
     w->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));

@@ -91,7 +91,9 @@ TEST_F(Plots, RunPlotSetWithWilbeckReference) {
   EXPECT_EQ(ref.x.back(), 1.0);
   EXPECT_EQ(plots[2].second.series.size(), 3u); // energy_kinetic, energy_internal, energy_total
   EXPECT_NEAR(plots[0].second.series[0].x.back(), 1.2, 1e-12); // ms
+  // ctest may run this before the test that creates the folder.
   const auto dir = std::filesystem::path(SI_BINARY_DIR) / "test_output" / "render";
+  std::filesystem::create_directories(dir);
   for (const auto& [stem, spec] : plots) {
     const Image im = render_plot(spec, 900, 600);
     EXPECT_GT(count_near(im, spec.series[0].colour, 30), 150) << stem;
