@@ -99,7 +99,8 @@ void add_run_command(CLI::App& app) {
     fmt::print("  z-momentum of m V0: plate {:.4f} + gelatin still moving {:.4f} + out of the grid "
                "{:.4f} + discarded {:.1e} (balance error {:.1e})\n",
                num<double>(s, "momentum.walls_ratio"), num<double>(s, "momentum.gelatin_ratio"),
-               num<double>(s, "momentum.outflow_ratio"), num<double>(s, "momentum.discarded_ratio"),
+               num<double>(s, "momentum.outflow_ratio"),
+               num<double>(s, "momentum.discarded_ratio") + 0.0, // + 0.0: no "-0.0"
                num<double>(s, "momentum.balance_rel"));
     fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n",
                num<double>(s, "energy.error_rel"), num<double>(s, "mass.error_rel"), dir.string());
