@@ -89,6 +89,7 @@ struct CoupledRunner {
     mat.fabric = c.target.resolved;
     shell::ShellOptions sopt;
     sopt.dt_safety = c.run.dt_safety;
+    if (opt.force_parallel) sopt.parallel_min = 0;
     shell = std::make_unique<shell::ShellSolver>(mesh, sec, mat, sopt);
     const NodeSet* edge = mesh.find_set("edge_all");
     if (!edge) throw InputError(c.source_file, 0, "target", "mesh has no edge_all node set");
@@ -114,6 +115,7 @@ struct CoupledRunner {
     euler::SolverOptions eopt;
     eopt.dt_safety = c.run.dt_safety;
     eopt.dt_min_fraction = c.run.dt_min_fraction;
+    if (opt.force_parallel) eopt.parallel_min_cells = 1;
     euler = std::make_unique<euler::EulerSolver>(
         grid, std::vector<euler::MaterialModel>{gel, euler::void_material()}, bc, eopt);
     const auto frac = projectile_fractions(c, grid, opt.use_mesh);
@@ -125,7 +127,7 @@ struct CoupledRunner {
     euler->initialise();
     mass0 = euler->total_mass(0);
     e0 = euler->kinetic_energy() + euler->internal_energy();
-    stepper = std::make_unique<coupling::CoupledStepper>(*euler, *shell);
+    stepper = std::make_unique<coupling::CoupledStepper>(*euler, *shell, opt.coupling);
     add_columns();
     record();
   }

@@ -4,6 +4,7 @@
 // (docs/coupling.md). Writes case.toml, histories.csv, summary.json and results.pvd frames.
 #include "core/case.hpp"
 #include "core/run.hpp"
+#include "coupling/coupling.hpp"
 #include "driver/run_case.hpp"
 
 #include <filesystem>
@@ -15,9 +16,13 @@ namespace si::driver {
 inline constexpr double kPenetrationMassFraction = 0.05;
 
 struct CoupledRunOptions {
-  double end_time_s = -1;  ///< < 0: the case's end time
-  bool use_mesh = true;    ///< projectile fractions from the Gmsh cylinder mesh
-  bool write_files = true; ///< false: no files (tests); out_dir is ignored
+  double end_time_s = -1;               ///< < 0: the case's end time
+  bool use_mesh = true;                 ///< projectile fractions from the Gmsh cylinder mesh
+  bool write_files = true;              ///< false: no files (tests); out_dir is ignored
+  coupling::CouplingOptions coupling{}; ///< penalty coupling parameters (docs/coupling.md)
+  /// Threaded kernels even on models below the solvers' parallel size limits (tests of thread
+  /// independence on small models).
+  bool force_parallel = false;
 };
 
 /// Runs a plate or half_ring case. InputError for other target kinds. On a SolverError the

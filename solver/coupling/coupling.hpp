@@ -27,7 +27,9 @@ struct CouplingOptions {
   /// max(2, ceil(2 x element size / cell size)), so points are at most half a cell apart.
   int points_per_edge = 0;
   /// The gelatin couples at a point when its volume fraction in a cell next to the point (half a
-  /// cell along +-normal) exceeds this.
+  /// cell along +-normal) exceeds this. 0.1 stops more of the thin films that pass the shell (and
+  /// avoided one Euler breakdown, another appeared: docs/threshold.md); 0.3 stays the validated
+  /// default.
   double vf_threshold = 0.3;
   /// Penalty stiffness k = stiffness_factor x K A_p / h (K = rho0 c0^2 of the fluid, A_p the
   /// point's area, h the cell size): a fluid column one cell high. Capped for stability (below).

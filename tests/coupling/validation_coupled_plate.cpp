@@ -1,7 +1,9 @@
 // Coarse coupled plate runs (plate_154_coarse.toml at 100 and 200 m/s): completes, writes the
 // run folder, conserves energy to a few per cent, and prints the observables for the report.
 // Set SI_COUPLED_VELOCITIES="100,154,200" to choose velocities; SI_COUPLED_ELEMENTS (per side),
-// SI_COUPLED_CELL_M (Euler cell) and SI_COUPLED_DT_SAFETY override the case (resolution study).
+// SI_COUPLED_CELL_M (Euler cell) and SI_COUPLED_DT_SAFETY override the case (resolution study),
+// SI_COUPLED_VF_THRESHOLD the coupling's volume-fraction threshold, SI_COUPLED_CASE replaces the
+// case (file under resources/cases; the resolution overrides do not apply to it).
 #include "driver/coupled_run.hpp"
 #include "io/case_file.hpp"
 #include "io/history_io.hpp"
@@ -51,9 +53,22 @@ TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
       c.name += "_s" + std::string(f);
     }
     c.output.frames = false;
+    CoupledRunOptions opt;
+    if (const char* f = std::getenv("SI_COUPLED_VF_THRESHOLD")) {
+      opt.coupling.vf_threshold = std::stod(f);
+      c.name += "_vf" + std::string(f);
+    }
+    if (const char* cf = std::getenv("SI_COUPLED_CASE"))
+      c = [&] {
+        Case o = io::load_case(std::string(SI_SOURCE_DIR) + "/resources/cases/" + cf);
+        o.projectile.velocity_m_s = v;
+        o.output.frames = false;
+        o.name = c.name + "_" + o.name;
+        return o;
+      }();
     RunObserver obs;
     const auto dir = std::filesystem::path(SI_BINARY_DIR) / "coupled_runs" / c.name;
-    const RunResult r = run_coupled_case(c, dir, obs);
+    const RunResult r = run_coupled_case(c, dir, obs, opt);
     ASSERT_TRUE(r.completed);
     const auto& S = r.summary;
     std::printf("V=%g: penetrated=%g eroded=%g beyond=%.4f peakF=%.4g N meanF=%.4g N "

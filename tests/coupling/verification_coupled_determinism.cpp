@@ -20,9 +20,10 @@ Case short_plate(int threads) {
   return c;
 }
 
-History run(const Case& c, double end_s) {
+History run(const Case& c, double end_s, bool force_parallel = false) {
   RunObserver obs;
   CoupledRunOptions o;
+  o.force_parallel = force_parallel; // the coarse model is below the solvers' parallel limits
   o.end_time_s = end_s;
   o.write_files = false;
   return run_coupled_case(c, {}, obs, o).history;
@@ -70,8 +71,8 @@ TEST(CoupledDeterminism, RepeatedRunsAreBitwiseIdentical) {
 }
 
 TEST(CoupledDeterminism, OneAndTwoThreadsAreBitwiseIdentical) {
-  const History a = run(short_plate(1), end_time());
-  const History b = run(short_plate(2), end_time());
+  const History a = run(short_plate(1), end_time(), true);
+  const History b = run(short_plate(2), end_time(), true);
   EXPECT_EQ("", first_difference(a, b));
 }
 
