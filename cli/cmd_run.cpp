@@ -1,6 +1,7 @@
 // softimpact run CASE.toml [-o DIR] [--threads N]: one simulation with a progress bar.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "driver/coupled_run.hpp"
 #include "driver/run_case.hpp"
 #include "io/case_file.hpp"
 
@@ -52,10 +53,35 @@ double num(const Summary& s, const std::string& key) {
   return 0;
 }
 
+bool flag(const Summary& s, const std::string& key) {
+  for (const auto& [k, v] : s.entries)
+    if (k == key)
+      if (const auto* b = std::get_if<bool>(&v)) return *b;
+  return false;
+}
+
+void print_coupled_summary(const driver::RunResult& r, const std::filesystem::path& dir) {
+  const Summary& s = r.summary;
+  fmt::print("{} at t = {:.4f} ms after {} cycles in {:.1f} s\n",
+             r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"),
+             r.end_time_s * 1e3, r.cycles, r.wall_s);
+  fmt::print("  penetrated: {} ({} eroded elements, {:.1f} % of the gelatin beyond the back face; "
+             "criterion: a hole and > {:.0f} %)\n",
+             flag(s, "penetrated") ? "yes" : "no", num<double>(s, "eroded_elements"),
+             100 * num<double>(s, "penetration.mass_beyond_fraction"),
+             100 * num<double>(s, "penetration.mass_fraction_threshold"));
+  fmt::print("  contact force: peak {:.1f} kN, mean {:.1f} kN; impulse {:.2f} N s = {:.3f} m V0\n",
+             num<double>(s, "force.peak_N") / 1e3, num<double>(s, "force.mean_N") / 1e3,
+             num<double>(s, "impulse.N_s"), num<double>(s, "impulse.ratio_to_mV0"));
+  fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n",
+             num<double>(s, "energy.error_rel"), num<double>(s, "mass.error_rel"), dir.string());
+}
+
 } // namespace
 
 void add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "run a case (rigid plate: Wilbeck's test)");
+  auto* cmd =
+      app.add_subcommand("run", "run a case (rigid plate: Euler only; plate, half_ring: coupled)");
   static std::string case_file, out_dir;
   static int threads = 0;
   cmd->add_option("case", case_file, "case file (TOML)")->required();
@@ -70,13 +96,27 @@ void add_run_command(CLI::App& app) {
         !out_dir.empty() ? std::filesystem::path(out_dir)
                          : (!c.output.directory.empty() ? std::filesystem::path(c.output.directory)
                                                         : std::filesystem::path("runs") / c.name);
+    TerminalProgress obs;
+    driver::RunResult r;
+    if (c.target.kind != TargetKind::rigid_plate) {
+      fmt::print("case {}: {} m/s onto a {} (coupled Euler + shell), {} thread(s) -> {}\n", c.name,
+                 c.projectile.velocity_m_s, io::to_string(c.target.kind), omp_get_max_threads(),
+                 dir.string());
+      try {
+        r = driver::run_coupled_case(c, dir, obs);
+      } catch (...) {
+        obs.finish();
+        throw;
+      }
+      obs.finish();
+      print_coupled_summary(r, dir);
+      return;
+    }
     const auto model = driver::make_rigid_plate_model(c);
     fmt::print("case {}: {} m/s, Euler grid {} x {} x {} cells of {:.1f} mm, {} thread(s) -> {}\n",
                c.name, c.projectile.velocity_m_s, model.grid.cells[0], model.grid.cells[1],
                model.grid.cells[2], model.grid.spacing[0] * 1e3, omp_get_max_threads(),
                dir.string());
-    TerminalProgress obs;
-    driver::RunResult r;
     try {
       r = driver::run_case(c, dir, obs);
     } catch (...) {
