@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "coupling/coupling.hpp"
+#include "driver/progress.hpp"
 #include "io/case_file.hpp"
 #include "io/file_util.hpp"
 #include "io/history_io.hpp"
@@ -325,7 +326,7 @@ struct CoupledRunner {
     start = Clock::now();
     on_frame();
     next_out += out_dt;
-    auto last_progress = Clock::now();
+    ProgressThrottle progress(start);
     while (stepper->time() < t_end * (1 - 1e-12)) {
       if (obs.cancel_requested()) {
         r.cancelled = true;
@@ -338,19 +339,7 @@ struct CoupledRunner {
         on_frame();
         while (next_out <= stepper->time()) next_out += out_dt;
       }
-      const auto now = Clock::now();
-      if (now - last_progress > std::chrono::milliseconds(200)) {
-        last_progress = now;
-        const double wall = std::chrono::duration<double>(now - start).count();
-        Progress pr;
-        pr.time_s = stepper->time();
-        pr.end_time_s = t_end;
-        pr.cycle = stepper->cycle();
-        pr.dt_s = stepper->last_dt();
-        pr.cycles_per_s = wall > 0 ? stepper->cycle() / wall : 0;
-        pr.eta_s = stepper->time() > 0 ? wall * (t_end - stepper->time()) / stepper->time() : 0;
-        obs.on_progress(pr);
-      }
+      progress.maybe_report(obs, stepper->time(), t_end, stepper->cycle(), stepper->last_dt());
     }
     r.completed = !r.cancelled && stepper->time() >= t_end * (1 - 1e-12);
     r.cycles = stepper->cycle();

@@ -1,6 +1,7 @@
 #include "driver/run_case.hpp"
 
 #include "core/error.hpp"
+#include "driver/progress.hpp"
 #include "io/case_file.hpp"
 #include "io/file_util.hpp"
 #include "io/history_io.hpp"
@@ -269,7 +270,7 @@ struct Runner {
       next_out += out_dt;
     };
     emit();
-    auto last_progress = Clock::now();
+    ProgressThrottle progress(start);
     const double cells = static_cast<double>(model.grid.num_cells());
     while (solver->time() < t_end * (1 - 1e-12)) {
       if (obs.cancel_requested()) {
@@ -280,19 +281,8 @@ struct Runner {
       solver->step(std::min(t_end, next_out) - solver->time());
       record();
       if (solver->time() >= next_out * (1 - 1e-12)) emit();
-      const auto now = Clock::now();
-      if (now - last_progress > std::chrono::milliseconds(200)) {
-        last_progress = now;
-        const double wall = std::chrono::duration<double>(now - start).count();
-        Progress pr;
-        pr.time_s = solver->time() - t_shift;
-        pr.end_time_s = t_end - t_shift;
-        pr.cycle = solver->cycle();
-        pr.dt_s = solver->last_dt();
-        pr.cycles_per_s = wall > 0 ? solver->cycle() / wall : 0;
-        pr.eta_s = solver->time() > 0 ? wall * (t_end - solver->time()) / solver->time() : 0;
-        obs.on_progress(pr);
-      }
+      progress.maybe_report(obs, solver->time() - t_shift, t_end - t_shift, solver->cycle(),
+                            solver->last_dt());
     }
     r.completed = !r.cancelled && solver->time() >= t_end * (1 - 1e-12);
     r.cycles = solver->cycle();
