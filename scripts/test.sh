@@ -6,5 +6,5 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 labels=${SI_TEST_LABELS:-unit|verification|gui}
-xvfb-run -a -s "-screen 0 1280x1024x24" \
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
   ctest --test-dir build/release -L "$labels" --output-on-failure -j "${SI_JOBS:-$(nproc)}"

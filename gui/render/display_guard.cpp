@@ -47,8 +47,10 @@ DisplayGuard::DisplayGuard() {
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const std::string fd_arg = std::to_string(fds[1]);
-  const char* argv[] = {xvfb.c_str(),   "-displayfd", fd_arg.c_str(), "-screen", "0",
-                        "1600x1200x24", "-nolisten",  "tcp",          nullptr};
+  // -noreset: by default Xvfb resets when its last client disconnects, and a window opened
+  // during the reset fails ("bad X server connection"); renders and plots open several in turn.
+  const char* argv[] = {xvfb.c_str(),   "-displayfd", fd_arg.c_str(), "-screen",  "0",
+                        "1600x1200x24", "-nolisten",  "tcp",          "-noreset", nullptr};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
