@@ -73,9 +73,9 @@ struct Fabric58 {
 struct RunConfig {
   double end_time_s = 1.4e-3;
   double output_interval_s = 5.0e-5;
-  double dt_safety = 0.67;      ///< stable step = dt_safety * min critical step
-  int threads = 0;              ///< 0 = OMP default
-  long long max_cycles = 0;     ///< 0 = unlimited
+  double dt_safety = 0.67;       ///< stable step = dt_safety * min critical step
+  int threads = 0;               ///< 0 = OMP default
+  long long max_cycles = 0;      ///< 0 = unlimited
   double dt_min_fraction = 1e-3; ///< abort when dt < this * initial dt
   bool operator==(const RunConfig&) const = default;
 };
@@ -83,18 +83,18 @@ struct RunConfig {
 struct ProjectileConfig {
   double length_m = 0.127;
   double diameter_m = 0.070;
-  double density_kg_m3 = 950.0; ///< reference density rho0 of the EOS
-  double velocity_m_s = 117.0;  ///< speed along -z
-  std::string material = "gelatin_wilbeck"; ///< resources/materials/<name>.toml or a path
+  double density_kg_m3 = 950.0;                ///< reference density rho0 of the EOS
+  double velocity_m_s = 117.0;                 ///< speed along -z
+  std::string material = "gelatin_wilbeck";    ///< resources/materials/<name>.toml or a path
   std::array<double, 2> aim_point_m{0.0, 0.0}; ///< x, y offset of the axis from the impact point
-  double standoff_m = 0.002; ///< gap between the nose and the target at t = 0
-  NullMaterial resolved;     ///< filled from the material file when the case is loaded
+  double standoff_m = 0.002;                   ///< gap between the nose and the target at t = 0
+  NullMaterial resolved; ///< filled from the material file when the case is loaded
   bool operator==(const ProjectileConfig&) const = default;
 };
 
 struct SpringConfig {
-  double stiffness_N_m = 5.0e6; ///< per node
-  double yield_force_N = 2.0e3; ///< per node; elastic-perfectly-plastic beyond
+  double stiffness_N_m = 5.0e6;       ///< per node
+  double yield_force_N = 2.0e3;       ///< per node; elastic-perfectly-plastic beyond
   std::string directions = "inplane"; ///< "inplane" (normal to edge, in the shell plane) | "xyz"
   bool operator==(const SpringConfig&) const = default;
 };
@@ -123,26 +123,26 @@ struct TargetConfig {
 };
 
 struct EulerConfig {
-  double cell_size_m = 0.005;     ///< cubic cells (14 per projectile diameter by default)
+  double cell_size_m = 0.005;        ///< cubic cells (14 per projectile diameter by default)
   std::array<int, 3> cells{0, 0, 0}; ///< explicit counts; 0 = sized from the case
-  double lateral_margin_m = 0.12;  ///< beyond the projectile radius, for the pancake spread
-  double front_margin_m = 0.01;    ///< behind the projectile tail
-  double back_margin_m = 0.10;     ///< below the target (gelatin that perforates)
+  double lateral_margin_m = 0.12;    ///< beyond the projectile radius, for the pancake spread
+  double front_margin_m = 0.01;      ///< behind the projectile tail
+  double back_margin_m = 0.10;       ///< below the target (gelatin that perforates)
   Symmetry symmetry = Symmetry::quarter;
   bool operator==(const EulerConfig&) const = default;
 };
 
 struct OutputConfig {
-  std::string directory;            ///< "" = runs/<case name>
-  bool frames = true;               ///< write results.pvd frames
-  bool images = false;              ///< render damage images at the end
-  std::vector<std::string> fields;  ///< empty = all
+  std::string directory;           ///< "" = runs/<case name>
+  bool frames = true;              ///< write results.pvd frames
+  bool images = false;             ///< render damage images at the end
+  std::vector<std::string> fields; ///< empty = all
   bool operator==(const OutputConfig&) const = default;
 };
 
 struct Case {
-  std::string name = "case";   ///< from the file name unless [run] name is set
-  std::string source_file;     ///< path the case was read from ("" if built in code)
+  std::string name = "case"; ///< from the file name unless [run] name is set
+  std::string source_file;   ///< path the case was read from ("" if built in code)
   RunConfig run;
   ProjectileConfig projectile;
   TargetConfig target;

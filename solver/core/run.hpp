@@ -1,10 +1,10 @@
 #pragma once
 // How a running simulation talks to whoever runs it (CLI progress bar, GUI worker thread).
 // The solver calls these from its own thread; implementations must be thread-safe where needed.
+#include "core/frame.hpp"
+
 #include <memory>
 #include <string>
-
-#include "core/frame.hpp"
 
 namespace si {
 

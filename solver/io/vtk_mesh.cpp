@@ -51,7 +51,8 @@ void write(const std::filesystem::path& path, vtkUnstructuredGrid* ug) {
   w->SetDataModeToBinary();
   w->SetCompressorTypeToZLib();
   // Write() reports success for some I/O failures; the error code does not.
-  if (w->Write() != 1 || w->GetErrorCode() != 0) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+  if (w->Write() != 1 || w->GetErrorCode() != 0)
+    throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
 }
 
 } // namespace

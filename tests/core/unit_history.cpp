@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "core/history.hpp"
+
+#include <gtest/gtest.h>
 
 TEST(History, RowsMustMatchColumns) {
   si::History h;
