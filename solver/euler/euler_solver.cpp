@@ -202,11 +202,20 @@ void EulerSolver::compute_nodal_mass() {
 }
 
 void EulerSolver::update_box() {
-  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
-  std::array<int, 3> lo{nx, ny, nz}, hi{-1, -1, -1};
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+  scan_box({0, 0, 0}, grid_.cells);
+}
+
+// Material moves less than a cell per cycle, so the new box lies inside the old one.
+void EulerSolver::update_box_within() {
+  scan_box(lo_, hi_);
+}
+
+// Active box = cells with mass inside [from, to), plus the margin.
+void EulerSolver::scan_box(std::array<int, 3> from, std::array<int, 3> to) {
+  std::array<int, 3> lo{grid_.cells[0], grid_.cells[1], grid_.cells[2]}, hi{-1, -1, -1};
+  for (int k = from[2]; k < to[2]; ++k)
+    for (int j = from[1]; j < to[1]; ++j)
+      for (int i = from[0]; i < to[0]; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         bool any = false;
         for (int m : massive_) any = any || mass_[m][c] > 0.0;
@@ -215,8 +224,7 @@ void EulerSolver::update_box() {
         hi = {std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k)};
       }
   if (hi[0] < 0) {
-    lo_ = {0, 0, 0};
-    hi_ = {0, 0, 0};
+    lo_ = hi_ = {0, 0, 0};
     return;
   }
   const int mg = std::max(2, opt_.active_margin);
@@ -1111,31 +1119,6 @@ void EulerSolver::update_parallel() {
   const long long cells =
       static_cast<long long>(hi_[0] - lo_[0]) * (hi_[1] - lo_[1]) * (hi_[2] - lo_[2]);
   par_ = cells >= std::max(opt_.parallel_min_cells, 1LL) && (hi_[2] - lo_[2]) >= 2;
-}
-
-void EulerSolver::update_box_within() {
-  // Material moves less than a cell per cycle, so the new box lies inside the old one.
-  std::array<int, 3> lo{grid_.cells[0], grid_.cells[1], grid_.cells[2]}, hi{-1, -1, -1};
-  for (int k = lo_[2]; k < hi_[2]; ++k)
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        bool any = false;
-        for (int m : massive_) any = any || mass_[m][c] > 0.0;
-        if (!any) continue;
-        lo = {std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k)};
-        hi = {std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k)};
-      }
-  if (hi[0] < 0) {
-    lo_ = hi_ = {0, 0, 0};
-    return;
-  }
-  const int mg = std::max(2, opt_.active_margin);
-  for (int d = 0; d < 3; ++d) {
-    lo_[d] = std::max(0, lo[d] - mg);
-    hi_[d] = std::min(grid_.cells[d], hi[d] + 1 + mg);
-  }
-  update_parallel();
 }
 
 // ------------------------------------------------------------------------------------- cycle

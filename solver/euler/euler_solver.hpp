@@ -128,6 +128,7 @@ private:
   void compute_nodal_mass();
   void update_box();
   void update_box_within();
+  void scan_box(std::array<int, 3> from, std::array<int, 3> to);
   void update_parallel();
   void apply_velocity_bc(bool tally);
   void sweep(int d);
