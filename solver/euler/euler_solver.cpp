@@ -61,7 +61,7 @@ EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materi
   q_.assign(nc_, 0.0);
   rho_c_.assign(nc_, 0.0);
   c_c_.assign(nc_, 0.0);
-  hg_.assign(12 * nc_, 0.0);
+  hg_.assign(24 * nc_, 0.0);
   for (int d = 0; d < 3; ++d) {
     u_[d].assign(nn_, 0.0);
     unew_[d].assign(nn_, 0.0);
@@ -69,7 +69,6 @@ EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materi
     dvf_[d].assign(nf_[d], 0.0);
   }
   nmass_.assign(nn_, 0.0);
-  nmass_new_.assign(nn_, 0.0);
   dke_.assign(nn_, 0.0);
   const std::size_t nfmax = std::max({nf_[0], nf_[1], nf_[2]});
   fv_.assign(nm_, std::vector<double>(nfmax, 0.0));
@@ -79,6 +78,7 @@ EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materi
   const std::size_t npsi = (nx + 2) * (ny + 2) * (nz + 2);
   for (auto& g : psi_) g.assign(npsi, 0.0);
   plane_sum_.assign(static_cast<std::size_t>(std::max({nx, ny, nz})) + 2, 0.0);
+  plane_sum2_.assign(plane_sum_.size(), 0.0);
   totals_.outflow_mass_kg.assign(nm_, 0.0);
   double rho_min = std::numeric_limits<double>::infinity();
   for (int m : massive_) rho_min = std::min(rho_min, mat_[m].rho0_kg_m3);
@@ -98,9 +98,8 @@ std::size_t EulerSolver::memory_bytes() const {
     add(fm_[m]);
     add(fe_[m]);
   }
-  add(p_), add(ph_), add(q_), add(rho_c_), add(c_c_), add(hg_), add(nmass_), add(nmass_new_),
-      add(dke_);
-  add(fmass_), add(plane_sum_);
+  add(p_), add(ph_), add(q_), add(rho_c_), add(c_c_), add(hg_), add(nmass_), add(dke_);
+  add(fmass_), add(plane_sum_), add(plane_sum2_);
   for (int d = 0; d < 3; ++d) add(u_[d]), add(unew_[d]), add(f_[d]), add(dvf_[d]);
   for (const auto& g : psi_) add(g);
   return n;
@@ -212,7 +211,9 @@ void EulerSolver::update_box_within() {
 
 // Active box = cells with mass inside [from, to), plus the margin.
 void EulerSolver::scan_box(std::array<int, 3> from, std::array<int, 3> to) {
-  std::array<int, 3> lo{grid_.cells[0], grid_.cells[1], grid_.cells[2]}, hi{-1, -1, -1};
+  int lo[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]}, hi[3] = {-1, -1, -1};
+  // Min/max reductions are exact, so the parallel result equals the serial one.
+#pragma omp parallel for schedule(static) if (par_) reduction(min : lo[:3]) reduction(max : hi[:3])
   for (int k = from[2]; k < to[2]; ++k)
     for (int j = from[1]; j < to[1]; ++j)
       for (int i = from[0]; i < to[0]; ++i) {
@@ -220,8 +221,8 @@ void EulerSolver::scan_box(std::array<int, 3> from, std::array<int, 3> to) {
         bool any = false;
         for (int m : massive_) any = any || mass_[m][c] > 0.0;
         if (!any) continue;
-        lo = {std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k)};
-        hi = {std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k)};
+        lo[0] = std::min(lo[0], i), lo[1] = std::min(lo[1], j), lo[2] = std::min(lo[2], k);
+        hi[0] = std::max(hi[0], i), hi[1] = std::max(hi[1], j), hi[2] = std::max(hi[2], k);
       }
   if (hi[0] < 0) {
     lo_ = hi_ = {0, 0, 0};
@@ -309,10 +310,10 @@ void EulerSolver::cell_pass() {
           c2max = std::max(c2max, st.c2);
           msum += mm;
         }
-        double* hg = &hg_[12 * c];
+        double* hg = &hg_[24 * c];
         if (!(msum > 0.0)) {
           p_[c] = q_[c] = rho_c_[c] = c_c_[c] = 0.0;
-          for (int a = 0; a < 12; ++a) hg[a] = 0.0;
+          for (int a = 0; a < 24; ++a) hg[a] = 0.0;
           continue;
         }
         const double p = pv / vsum;
@@ -349,7 +350,9 @@ void EulerSolver::cell_pass() {
         q_[c] = q;
         rho_c_[c] = rho_c;
         c_c_[c] = cs;
+        // Hourglass resistance as corner forces (both force passes of the cycle reuse them).
         const double qhg = 0.25 * qh * rho_c * cs * hgl2;
+        double g[4][3];
         for (int al = 0; al < 4; ++al) {
           double gx = 0, gy = 0, gz = 0;
           for (int a = 0; a < 8; ++a) {
@@ -357,11 +360,13 @@ void EulerSolver::cell_pass() {
             gy += kGamma[al][a] * uy[a];
             gz += kGamma[al][a] * uz[a];
           }
-          hg[3 * al + 0] = qhg * gx;
-          hg[3 * al + 1] = qhg * gy;
-          hg[3 * al + 2] = qhg * gz;
+          g[al][0] = qhg * gx, g[al][1] = qhg * gy, g[al][2] = qhg * gz;
           hg_power += qhg * (gx * gx + gy * gy + gz * gz);
         }
+        for (int a = 0; a < 8; ++a)
+          for (int d = 0; d < 3; ++d)
+            hg[3 * a + d] = kGamma[0][a] * g[0][d] + kGamma[1][a] * g[1][d] +
+                            kGamma[2][a] * g[2][d] + kGamma[3][a] * g[3][d];
       }
     plane_sum_[k - k0] = hg_power;
   }
@@ -386,39 +391,32 @@ void EulerSolver::nodal_forces(const std::vector<double>& pcell) {
   const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
   const double area[3] = {dy * dz, dx * dz, dx * dy};
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
+  for (int k = lo_[2]; k <= hi_[2]; ++k) {
+    // The node's cells in the box: b in [b0, b1] per direction (no tests in the inner loops).
+    const int z0 = k - 1 < lo_[2] ? 1 : 0, z1 = k >= hi_[2] ? 0 : 1;
+    for (int j = lo_[1]; j <= hi_[1]; ++j) {
+      const int y0 = j - 1 < lo_[1] ? 1 : 0, y1 = j >= hi_[1] ? 0 : 1;
       for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const int x0 = i - 1 < lo_[0] ? 1 : 0, x1 = i >= hi_[0] ? 0 : 1;
         double fx = 0, fy = 0, fz = 0;
-        for (int bz = 0; bz < 2; ++bz) {
-          const int ck = k - 1 + bz;
-          if (ck < lo_[2] || ck >= hi_[2]) continue;
-          for (int by = 0; by < 2; ++by) {
-            const int cj = j - 1 + by;
-            if (cj < lo_[1] || cj >= hi_[1]) continue;
-            for (int bx = 0; bx < 2; ++bx) {
-              const int ci = i - 1 + bx;
-              if (ci < lo_[0] || ci >= hi_[0]) continue;
-              const std::size_t c = grid_.index(ci, cj, ck);
+        for (int bz = z0; bz <= z1; ++bz)
+          for (int by = y0; by <= y1; ++by)
+            for (int bx = x0; bx <= x1; ++bx) {
+              const std::size_t c = grid_.index(i - 1 + bx, j - 1 + by, k - 1 + bz);
               if (rho_c_[c] == 0.0) continue;
               const double s = 0.25 * (pcell[c] + q_[c]);
               // The node is corner (1-bx, 1-by, 1-bz) of this cell.
               const int a = (1 - bx) + 2 * (1 - by) + 4 * (1 - bz);
-              fx += (bx == 0 ? s : -s) * area[0];
-              fy += (by == 0 ? s : -s) * area[1];
-              fz += (bz == 0 ? s : -s) * area[2];
-              const double* hg = &hg_[12 * c];
-              for (int al = 0; al < 4; ++al) {
-                fx -= kGamma[al][a] * hg[3 * al + 0];
-                fy -= kGamma[al][a] * hg[3 * al + 1];
-                fz -= kGamma[al][a] * hg[3 * al + 2];
-              }
+              const double* hg = &hg_[24 * c + 3 * a];
+              fx += (bx == 0 ? s : -s) * area[0] - hg[0];
+              fy += (by == 0 ? s : -s) * area[1] - hg[1];
+              fz += (bz == 0 ? s : -s) * area[2] - hg[2];
             }
-          }
-        }
         const std::size_t nd = node_index(i, j, k);
         f_[0][nd] = fx, f_[1][nd] = fy, f_[2][nd] = fz;
       }
+    }
+  }
 }
 
 void EulerSolver::kick(double dt) {
@@ -450,17 +448,21 @@ void EulerSolver::kick(double dt) {
 
 void EulerSolver::face_fluxes(bool average, double dt) {
   // Face volume flux = dt x area x face-mean normal velocity of unew (or of (u + unew)/2).
-  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+  const int nx = grid_.cells[0], ny = grid_.cells[1];
   const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
   const double area[3] = {dy * dz, dx * dz, dx * dy};
-  for (int d = 0; d < 3; ++d) {
-    const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
-    int fd[3] = {nx, ny, nz};
-    fd[d] += 1;
-    auto& dv = dvf_[d];
-    const double w = (average ? 0.125 : 0.25) * dt * area[d];
+  // One pass over the planes for the three directions (one parallel region, not three).
 #pragma omp parallel for schedule(static) if (par_)
-    for (int k = lo_[2]; k < hi_[2] + (d == 2); ++k)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int d = 0; d < 3; ++d) {
+      if (d != 2 && k == hi_[2]) continue;
+      const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+      const std::size_t fd0 = static_cast<std::size_t>(nx + (d == 0)),
+                        fd1 = static_cast<std::size_t>(ny + (d == 1));
+      const double w = (average ? 0.125 : 0.25) * dt * area[d];
+      const auto& u = u_[d];
+      const auto& un = unew_[d];
+      auto& dv = dvf_[d];
       for (int j = lo_[1]; j < hi_[1] + (d == 1); ++j)
         for (int i = lo_[0]; i < hi_[0] + (d == 0); ++i) {
           const int ijk[3] = {i, j, k};
@@ -470,15 +472,11 @@ void EulerSolver::face_fluxes(bool average, double dt) {
               int nijk[3];
               nijk[d] = ijk[d], nijk[d1] = ijk[d1] + b1, nijk[d2] = ijk[d2] + b2;
               const std::size_t nd = node_index(nijk[0], nijk[1], nijk[2]);
-              s += average ? u_[d][nd] + unew_[d][nd] : unew_[d][nd];
+              s += average ? u[nd] + un[nd] : un[nd];
             }
-          const std::size_t f =
-              static_cast<std::size_t>(i) +
-              static_cast<std::size_t>(fd[0]) *
-                  (static_cast<std::size_t>(j) + static_cast<std::size_t>(fd[1]) * k);
-          dv[f] = w * s;
+          dv[static_cast<std::size_t>(i) + fd0 * (static_cast<std::size_t>(j) + fd1 * k)] = w * s;
         }
-  }
+    }
 }
 
 void EulerSolver::half_step_pressure() {
@@ -538,24 +536,7 @@ void EulerSolver::lagrange_step(double dt) {
   nodal_forces(ph_);
   kick(dt);
   face_fluxes(true, dt);
-  // Hourglass work with the mean velocity; the wall reaction is the constraint impulse.
-  {
-    double w = 0;
-    for (int k = lo_[2]; k < hi_[2]; ++k)
-      for (int j = lo_[1]; j < hi_[1]; ++j)
-        for (int i = lo_[0]; i < hi_[0]; ++i) {
-          const std::size_t c = grid_.index(i, j, k);
-          if (rho_c_[c] == 0.0) continue;
-          const double* hg = &hg_[12 * c];
-          for (int a = 0; a < 8; ++a) {
-            const std::size_t nd = node_index(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
-            for (int al = 0; al < 4; ++al)
-              for (int d = 0; d < 3; ++d)
-                w += kGamma[al][a] * hg[3 * al + d] * 0.5 * (u_[d][nd] + unew_[d][nd]);
-          }
-        }
-    totals_.hourglass_work_J += dt * w;
-  }
+  // The wall reaction is the constraint impulse.
   {
     const int n[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]};
     for (int f = 0; f < 6; ++f) {
@@ -576,26 +557,29 @@ void EulerSolver::lagrange_step(double dt) {
       totals_.face_impulse_z_N_s[f] += imp;
     }
   }
-#pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
-        const std::size_t nd = node_index(i, j, k);
-        for (int d = 0; d < 3; ++d) u_[d][nd] = unew_[d][nd];
-      }
-
   // 4. Cell volume and energy change; the void takes the volume change first (see docs).
   const std::size_t sx = 1, fy0 = static_cast<std::size_t>(nx + 1);
   const std::size_t fy1 = static_cast<std::size_t>(nx), fz1 = static_cast<std::size_t>(nx) * ny;
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
   const int k0 = lo_[2], k1 = hi_[2];
   std::fill(plane_sum_.begin(), plane_sum_.end(), 0.0);
+  std::fill(plane_sum2_.begin(), plane_sum2_.end(), 0.0);
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = k0; k < k1; ++k) {
-    double visc = 0;
+    double visc = 0, hgw = 0;
     for (int j = lo_[1]; j < hi_[1]; ++j)
       for (int i = lo_[0]; i < hi_[0]; ++i) {
         const std::size_t c = grid_.index(i, j, k);
+        if (rho_c_[c] != 0.0) {
+          // Hourglass work with the mean velocity (u + unew) / 2.
+          const double* hg = &hg_[24 * c];
+          for (int a = 0; a < 8; ++a) {
+            const std::size_t nd = node_index(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
+            hgw += 0.5 * (hg[3 * a] * (u_[0][nd] + unew_[0][nd]) +
+                          hg[3 * a + 1] * (u_[1][nd] + unew_[1][nd]) +
+                          hg[3 * a + 2] * (u_[2][nd] + unew_[2][nd]));
+          }
+        }
         const std::size_t fxi =
             static_cast<std::size_t>(i) + fy0 * (j + static_cast<std::size_t>(ny) * k);
         const std::size_t fyi =
@@ -655,8 +639,19 @@ void EulerSolver::lagrange_step(double dt) {
         for (int m : massive_) ener_[m][c] += (work - wpart) * mass_[m][c] / msum;
       }
     plane_sum_[k - k0] = visc;
+    plane_sum2_[k - k0] = hgw;
   }
-  for (int k = k0; k < k1; ++k) totals_.viscous_work_J += plane_sum_[k - k0];
+  for (int k = k0; k < k1; ++k) {
+    totals_.viscous_work_J += plane_sum_[k - k0];
+    totals_.hourglass_work_J += dt * plane_sum2_[k - k0];
+  }
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        for (int d = 0; d < 3; ++d) u_[d][nd] = unew_[d][nd];
+      }
 }
 
 // ------------------------------------------------------------------------------------- remap
@@ -984,38 +979,31 @@ void EulerSolver::sweep(int d) {
         if (m1 > tiny) {
           vx = px / m1, vy = py / m1, vz = pz / m1;
         }
-        unew_[0][nd] = vx, unew_[1][nd] = vy, unew_[2][nd] = vz;
-        nmass_new_[nd] = m1;
+        // In place: the fluxes above already read every neighbour this node needs.
+        u_[0][nd] = vx, u_[1][nd] = vy, u_[2][nd] = vz;
+        nmass_[nd] = m1;
         dke_[nd] += ke0 - 0.5 * std::max(m1, 0.0) * (vx * vx + vy * vy + vz * vz);
-      }
-#pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
-        const std::size_t nd = node_index(i, j, k);
-        u_[0][nd] = unew_[0][nd], u_[1][nd] = unew_[1][nd], u_[2][nd] = unew_[2][nd];
-        nmass_[nd] = nmass_new_[nd];
       }
 }
 
 void EulerSolver::deposit_remap_ke() {
   // The momentum remap loses kinetic energy (it averages velocities); optionally it becomes
   // heat in the cells around each node, shared by each cell's share of the nodal mass.
-  double total = 0;
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) total += dke_[node_index(i, j, k)];
-  totals_.remap_ke_J += total;
-  if (!opt_.ke_to_internal) return;
-  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
-  double lost = 0;
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
+  const int k0 = lo_[2];
+#pragma omp parallel for schedule(static) if (par_)
+  for (int k = k0; k <= hi_[2]; ++k) {
+    double total = 0, lost = 0;
     for (int j = lo_[1]; j <= hi_[1]; ++j)
       for (int i = lo_[0]; i <= hi_[0]; ++i) {
         const std::size_t nd = node_index(i, j, k);
+        total += dke_[nd];
         if (!(nmass_[nd] > tiny_mass_)) lost += dke_[nd];
       }
-  totals_.remap_ke_lost_J += lost;
+    plane_sum_[k - k0] = total, plane_sum2_[k - k0] = lost;
+  }
+  for (int k = k0; k <= hi_[2]; ++k) totals_.remap_ke_J += plane_sum_[k - k0];
+  if (!opt_.ke_to_internal) return;
+  for (int k = k0; k <= hi_[2]; ++k) totals_.remap_ke_lost_J += plane_sum2_[k - k0];
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = lo_[2]; k < hi_[2]; ++k)
     for (int j = lo_[1]; j < hi_[1]; ++j)
@@ -1031,7 +1019,6 @@ void EulerSolver::deposit_remap_ke() {
         }
         for (int m : massive_) ener_[m][c] += e * mass_[m][c] / mc;
       }
-  (void)nx, (void)ny, (void)nz;
 }
 
 // ------------------------------------------------------------------------------------ refresh

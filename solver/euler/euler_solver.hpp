@@ -156,16 +156,16 @@ private:
   // cell derived
   std::vector<std::vector<double>> pm_; ///< per material pressure (cell pass)
   std::vector<double> p_, ph_, q_, rho_c_, c_c_;
-  std::vector<double> hg_; ///< 12 per cell: Q * hourglass mode amplitudes
+  std::vector<double> hg_; ///< 24 per cell: hourglass corner forces (8 corners x 3)
   // nodal state
   std::array<std::vector<double>, 3> u_, unew_, f_;
-  std::vector<double> nmass_, nmass_new_, dke_;
+  std::vector<double> nmass_, dke_;
   // face work arrays
   std::array<std::vector<double>, 3> dvf_;        ///< Lagrangian face volume fluxes per direction
   std::vector<std::vector<double>> fv_, fm_, fe_; ///< per material, current sweep
   std::vector<double> fmass_;                     ///< total mass flux, current sweep
   std::array<std::vector<double>, 5> psi_;        ///< node-CV faces: mass, 3 momentum, KE fluxes
-  std::vector<double> plane_sum_;                 ///< per-k partial sums (deterministic)
+  std::vector<double> plane_sum_, plane_sum2_;    ///< per-k partial sums (deterministic)
 
   std::array<int, 3> lo_{0, 0, 0}, hi_{0, 0, 0};
   double time_ = 0, dt_next_ = 0, dt_last_ = 0, dt_initial_ = 0;

@@ -55,6 +55,14 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
     r[t].insert(r[t].end(), s.energy(0).begin(), s.energy(0).end());
     r[t].insert(r[t].end(), s.velocity(2).begin(), s.velocity(2).end());
     r[t].push_back(s.time());
+    // The reductions too (per-plane partial sums, summed in plane order).
+    const Totals& T = s.totals();
+    for (double v : {T.viscous_work_J, T.hourglass_work_J, T.remap_ke_J, T.remap_ke_lost_J,
+                     T.boundary_energy_J, T.wall_impulse_N_s[2], T.outflow_momentum_N_s[2],
+                     s.kinetic_energy(), s.internal_energy()})
+      r[t].push_back(v);
+    const auto lo = s.box_lo(), hi = s.box_hi();
+    for (int d = 0; d < 3; ++d) r[t].push_back(lo[d]), r[t].push_back(hi[d]);
   }
   omp_set_num_threads(saved);
   ASSERT_EQ(r[0].size(), r[1].size());
