@@ -79,11 +79,15 @@ EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materi
   for (auto& g : psi_) g.assign(npsi, 0.0);
   plane_sum_.assign(static_cast<std::size_t>(std::max({nx, ny, nz})) + 2, 0.0);
   plane_sum2_.assign(plane_sum_.size(), 0.0);
+  debris_sum_.assign(plane_sum_.size() * (nm_ + 4), 0.0);
   totals_.outflow_mass_kg.assign(nm_, 0.0);
+  totals_.debris_mass_kg.assign(nm_, 0.0);
   double rho_min = std::numeric_limits<double>::infinity();
   for (int m : massive_) rho_min = std::min(rho_min, mat_[m].rho0_kg_m3);
   if (!std::isfinite(rho_min) || rho_min <= 0) rho_min = 1.0;
   tiny_mass_ = 1e-10 * rho_min * v0_ / 8.0;
+  // Far below any physical trace, far above the round-off a drained cell leaves (~1e-16 m).
+  debris_mass_ = 1e-13 * rho_min * v0_;
 }
 
 std::size_t EulerSolver::memory_bytes() const {
@@ -99,7 +103,7 @@ std::size_t EulerSolver::memory_bytes() const {
     add(fe_[m]);
   }
   add(p_), add(ph_), add(q_), add(rho_c_), add(c_c_), add(hg_), add(nmass_), add(dke_);
-  add(fmass_), add(plane_sum_), add(plane_sum2_);
+  add(fmass_), add(plane_sum_), add(plane_sum2_), add(debris_sum_);
   for (int d = 0; d < 3; ++d) add(u_[d]), add(unew_[d]), add(f_[d]), add(dvf_[d]);
   for (const auto& g : psi_) add(g);
   return n;
@@ -155,6 +159,7 @@ void EulerSolver::initialise() {
   const std::array<double, 3> after = momentum();
   totals_ = Totals{};
   totals_.outflow_mass_kg.assign(nm_, 0.0);
+  totals_.debris_mass_kg.assign(nm_, 0.0);
   for (int d = 0; d < 3; ++d) {
     totals_.initial_momentum_N_s[d] = before[d];
     totals_.discarded_momentum_N_s[d] = before[d] - after[d];
@@ -716,18 +721,27 @@ void EulerSolver::sweep(int d) {
           const bool outward = (a == 0) ? dvol < 0 : dvol > 0;
           double vc = 0;
           for (int m = 0; m < nm; ++m) vc += vol_[m][ci];
+          // A cell draining through both of its d faces shares its content between them
+          // (as for interior donors below).
+          const double dv_other = dv[dvol > 0 ? f - fs[d] : f + fs[d]];
+          const double other_out = dvol > 0 ? std::max(-dv_other, 0.0) : std::max(dv_other, 0.0);
+          const double share = adv / (adv + other_out);
           double fmsum = 0;
           for (int m = 0; m < nm; ++m) {
+            bool all = false;
             if (outward) {
               fvm[m] = adv * vol_[m][ci] / vc;
+              if (fvm[m] >= share * vol_[m][ci]) fvm[m] = share * vol_[m][ci], all = true;
             } else {
               fvm[m] = (m == filler) ? adv : 0.0;
             }
             fv_[m][f] = sgn * fvm[m];
-            if (mat_[m].kind != MaterialKind::empty && vol_[m][ci] > 0.0 && fvm[m] > 0.0) {
-              const double fmv = sgn * fvm[m] * mass_[m][ci] / vol_[m][ci];
+            if (mat_[m].kind != MaterialKind::empty && vol_[m][ci] > 0.0 && fvm[m] > 0.0 &&
+                mass_[m][ci] > 0.0) {
+              const double fmv =
+                  sgn * (all ? share * mass_[m][ci] : fvm[m] * mass_[m][ci] / vol_[m][ci]);
               fm_[m][f] = fmv;
-              fe_[m][f] = mass_[m][ci] > 0 ? fmv * ener_[m][ci] / mass_[m][ci] : 0.0;
+              fe_[m][f] = all ? sgn * share * ener_[m][ci] : fmv * ener_[m][ci] / mass_[m][ci];
               fmsum += fmv;
             }
           }
@@ -794,16 +808,18 @@ void EulerSolver::sweep(int d) {
           bool all = false;
           if (fvm[m] >= share * vd) {
             fvm[m] = share * vd;
-            all = share == 1.0;
+            all = true;
           }
           fv_[m][f] = sgn * fvm[m];
           if (mat_[m].kind == MaterialKind::empty || fvm[m] <= 0.0) continue;
           if (!(md > 0.0) || !(vd > 0.0)) continue;
           if (all) {
-            // Everything leaves: move the mass and energy exactly (no round-off debris).
-            fm_[m][f] = sgn * md;
-            fe_[m][f] = sgn * ener_[m][D];
-            fmsum += sgn * md;
+            // The material leaves the donor (through this face, or through both faces in
+            // the shares of their volume fluxes): mass and energy go in the same shares as
+            // the volume, so what stays behind is round-off, which refresh() removes.
+            fm_[m][f] = sgn * share * md;
+            fe_[m][f] = sgn * share * ener_[m][D];
+            fmsum += sgn * share * md;
             continue;
           }
           double rho_f = md / vd, e_f = ener_[m][D] / md;
@@ -815,10 +831,14 @@ void EulerSolver::sweep(int d) {
             rho_f = rD + 0.5 * van_leer(rD - rU, rA - rD) * (1.0 - nu);
             e_f = eD + 0.5 * van_leer(eD - eU, eA - eD) * (1.0 - nu);
           }
-          const double fmv = sgn * fvm[m] * rho_f;
-          fm_[m][f] = fmv;
-          fe_[m][f] = fmv * e_f;
-          fmsum += fmv;
+          double fmv = fvm[m] * rho_f, fev = fmv * e_f;
+          if (fmv >= share * md) {
+            // The reconstructed density would take more than the donor's share of its mass.
+            fmv = share * md, fev = share * ener_[m][D];
+          }
+          fm_[m][f] = sgn * fmv;
+          fe_[m][f] = sgn * fev;
+          fmsum += sgn * fmv;
         }
         fmass_[f] = fmsum;
       }
@@ -1063,12 +1083,38 @@ void EulerSolver::relax_mixed_cells() {
 }
 
 void EulerSolver::refresh() {
-  // Volumes close to the cell volume (round-off of the sweeps, clipped negative void).
+  // 1. Debris: a material whose mass is round-off (|m| <= 1e-13 of a full cell's, left when a cell
+  // drained
+  //    through both faces of a sweep) but which still holds volume, energy or a sign-flipped
+  //    mass would get an arbitrary density; it is removed and its mass, energy and momentum are
+  //    booked (Totals::debris_*, discarded_momentum_N_s) so the balances still close.
+  // 2. Volumes close to the cell volume (round-off of the sweeps, clipped negative void).
+  const int k0 = lo_[2], nb = nm_ + 4; // per plane: mass per material, 3 momentum, energy
+  std::fill(debris_sum_.begin(), debris_sum_.end(), 0.0);
+  const bool has_void = mat_[filler_].kind == MaterialKind::empty;
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k < hi_[2]; ++k)
+  for (int k = k0; k < hi_[2]; ++k) {
+    double* sum = &debris_sum_[static_cast<std::size_t>(k - k0) * nb];
     for (int j = lo_[1]; j < hi_[1]; ++j)
       for (int i = lo_[0]; i < hi_[0]; ++i) {
         const std::size_t c = grid_.index(i, j, k);
+        for (int m : massive_) {
+          const double mm = mass_[m][c];
+          if (!(std::abs(mm) <= debris_mass_) ||
+              (mm == 0.0 && vol_[m][c] == 0.0 && ener_[m][c] == 0.0))
+            continue;
+          sum[m] += mm;
+          sum[nm_ + 3] += ener_[m][c];
+          for (int a = 0; a < 8; ++a) {
+            const std::size_t nd = node_index(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
+            const double w = 0.125 * mm;
+            sum[nm_] += w * u_[0][nd], sum[nm_ + 1] += w * u_[1][nd], sum[nm_ + 2] += w * u_[2][nd];
+            sum[nm_ + 3] +=
+                0.5 * w * (u_[0][nd] * u_[0][nd] + u_[1][nd] * u_[1][nd] + u_[2][nd] * u_[2][nd]);
+          }
+          if (has_void) vol_[filler_][c] += std::max(vol_[m][c], 0.0);
+          mass_[m][c] = ener_[m][c] = vol_[m][c] = 0.0;
+        }
         double v = 0;
         for (int m = 0; m < nm_; ++m) {
           if (vol_[m][c] < 0.0 && !(mass_[m][c] > 0.0)) vol_[m][c] = 0.0;
@@ -1079,6 +1125,13 @@ void EulerSolver::refresh() {
           for (int m = 0; m < nm_; ++m) vol_[m][c] *= s;
         }
       }
+  }
+  for (int k = k0; k < hi_[2]; ++k) {
+    const double* sum = &debris_sum_[static_cast<std::size_t>(k - k0) * nb];
+    for (int m = 0; m < nm_; ++m) totals_.debris_mass_kg[m] += sum[m];
+    for (int d = 0; d < 3; ++d) totals_.discarded_momentum_N_s[d] += sum[nm_ + d];
+    totals_.debris_energy_J += sum[nm_ + 3];
+  }
   relax_mixed_cells();
   // Nodal masses from the cells (removes the sweeps' round-off), then the new active box.
   const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];

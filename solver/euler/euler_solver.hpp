@@ -54,6 +54,11 @@ struct Totals {
   std::array<double, 3> discarded_momentum_N_s{0, 0, 0};
   std::array<double, 3> initial_momentum_N_s{0, 0, 0}; ///< before the set-up constraints
   std::vector<double> outflow_mass_kg;                 ///< per material
+  /// Round-off debris the refresh removes (a material whose mass fell to |m| <= 1e-13 of a full
+  /// cell's, after a cell drained): mass per material, and its internal and kinetic energy.
+  /// Its momentum is counted in discarded_momentum_N_s.
+  std::vector<double> debris_mass_kg;
+  double debris_energy_J = 0;
 };
 
 class EulerSolver {
@@ -166,12 +171,13 @@ private:
   std::vector<double> fmass_;                     ///< total mass flux, current sweep
   std::array<std::vector<double>, 5> psi_;        ///< node-CV faces: mass, 3 momentum, KE fluxes
   std::vector<double> plane_sum_, plane_sum2_;    ///< per-k partial sums (deterministic)
+  std::vector<double> debris_sum_;                ///< per-k debris tallies (refresh)
 
   std::array<int, 3> lo_{0, 0, 0}, hi_{0, 0, 0};
   double time_ = 0, dt_next_ = 0, dt_last_ = 0, dt_initial_ = 0;
   long long cycle_ = 0;
   Totals totals_;
-  double hg_power_ = 0, tiny_mass_ = 0;
+  double hg_power_ = 0, tiny_mass_ = 0, debris_mass_ = 0;
   std::size_t dt_cell_ = 0;
   bool initialised_ = false;
   bool par_ = true;
