@@ -43,10 +43,16 @@ vtkSmartPointer<vtkDoubleArray> to_array(const FieldArray& f, std::size_t count)
   return a;
 }
 
+// `reserved` names are written by the adaptor itself and skipped here, so a data set never holds
+// two arrays of one name (VTK would silently keep the last) and `si_units` lists each name once.
 void add_fields(vtkDataSetAttributes* attrs, vtkStringArray* units,
-                const std::vector<FieldArray>& fields, std::size_t count, const char* where) {
+                const std::vector<FieldArray>& fields, std::size_t count, const char* where,
+                std::initializer_list<const char*> reserved = {}) {
   for (const auto& f : fields) {
     check_size(f, count, where);
+    bool skipped = false;
+    for (const char* r : reserved) skipped = skipped || f.name == r;
+    if (skipped) continue;
     attrs->AddArray(to_array(f, count));
     units->InsertNextValue(f.name);
     units->InsertNextValue(f.unit);
@@ -137,7 +143,10 @@ vtkSmartPointer<vtkUnstructuredGrid> shell_to_vtk(const ShellFrame& shell, doubl
 
   vtkNew<vtkStringArray> units;
   add_fields(ug->GetPointData(), units, shell.point_fields, shell.x.size(), "shell point");
-  add_fields(ug->GetCellData(), units, shell.cell_fields, ne, "shell cell");
+  // The shell solver also reports `eroded` as a double field; the uint8 array built from
+  // shell.eroded below is the one written (docs/results.md).
+  add_fields(ug->GetCellData(), units, shell.cell_fields, ne, "shell cell",
+             {"eroded", vtkDataSetAttributes::GhostArrayName()});
 
   vtkNew<vtkUnsignedCharArray> eroded;
   eroded->SetName("eroded");
