@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <set>
 #include <signal.h>
 #include <sys/wait.h>
 #include <thread>
@@ -22,6 +23,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
@@ -166,6 +168,37 @@ TEST(Results, FolderRereadWithVtkXmlReadersArrayByArray) {
   expect_same_fields(back.grid->cell_fields, g.cell_fields);
   expect_same_fields(back.grid->point_fields, g.point_fields);
   EXPECT_THROW(rr.load(3), InputError);
+}
+
+// The shell solver reports `eroded` as a double cell field too; the file must hold one `eroded`
+// (the uint8 flag ParaView's Threshold uses) and `si_units` must name every array once.
+TEST(Results, SolverArrayNamedErodedIsWrittenOnceAsTheFlag) {
+  const fs::path dir = fresh_dir("eroded_once");
+  Frame f = test::synthetic_frame(0.0);
+  ShellFrame& s = *f.shell;
+  FieldArray dup{"eroded", "1", 1, {}};
+  for (std::size_t e = 0; e < s.quads.size(); ++e) dup.values.push_back(s.eroded[e] ? 1.0 : 0.0);
+  s.cell_fields.push_back(dup);
+  io::ResultWriter w(dir);
+  w.write_frame(f);
+  vtkNew<vtkXMLUnstructuredGridReader> ur;
+  ur->SetFileName((dir / "shell_0000.vtu").c_str());
+  ur->Update();
+  ASSERT_EQ(ur->GetErrorCode(), 0);
+  vtkUnstructuredGrid* ug = ur->GetOutput();
+  vtkDataArray* er = ug->GetCellData()->GetArray("eroded");
+  ASSERT_NE(er, nullptr);
+  EXPECT_EQ(er->GetDataType(), VTK_UNSIGNED_CHAR);
+  int named = 0;
+  for (int a = 0; a < ug->GetCellData()->GetNumberOfArrays(); ++a)
+    named += std::string(ug->GetCellData()->GetArrayName(a)) == "eroded";
+  EXPECT_EQ(named, 1);
+  auto* units = vtkStringArray::SafeDownCast(ug->GetFieldData()->GetAbstractArray("si_units"));
+  ASSERT_NE(units, nullptr);
+  std::set<std::string> seen;
+  for (vtkIdType i = 0; i + 1 < units->GetNumberOfValues(); i += 2)
+    EXPECT_TRUE(seen.insert(units->GetValue(i)).second)
+        << "si_units names " << units->GetValue(i) << " twice";
 }
 
 TEST(Results, ShellOnlyFramesAndUncompressedOutput) {
