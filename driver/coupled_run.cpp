@@ -3,10 +3,7 @@
 #include "core/error.hpp"
 #include "coupling/coupling.hpp"
 #include "driver/progress.hpp"
-#include "io/case_file.hpp"
-#include "io/file_util.hpp"
-#include "io/history_io.hpp"
-#include "io/results_writer.hpp"
+#include "driver/run_common.hpp"
 #include "meshing/targets.hpp"
 
 #include <algorithm>
@@ -289,6 +286,8 @@ struct CoupledRunner {
                  redge});
   }
 
+  long long cycle() const { return stepper->cycle(); }
+
   std::shared_ptr<Frame> frame() const {
     auto fr = std::make_shared<Frame>();
     fr->time = stepper->time();
@@ -398,48 +397,11 @@ struct CoupledRunner {
 RunResult run_coupled_case(const Case& c, const fs::path& out_dir, RunObserver& obs,
                            const CoupledRunOptions& opt) {
   if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
-  if (opt.write_files) {
-    std::error_code ec;
-    fs::create_directories(out_dir, ec);
-    if (!fs::is_directory(out_dir))
-      throw io::FileError("cannot create run folder " + out_dir.string() + ": " + ec.message());
-    io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
-  }
+  if (opt.write_files) prepare_run_dir(c, out_dir);
   const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
   CoupledRunner run(c, obs, opt);
   omp_set_num_threads(threads); // Gmsh (meshing) may have changed the OpenMP thread count
-  std::unique_ptr<io::ResultWriter> writer;
-  if (opt.write_files && c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
-  RunResult r;
-  try {
-    r = run.loop([&] {
-      auto fr = run.frame();
-      if (writer) writer->write_frame(*fr);
-      if (opt.write_files) io::write_history_csv(out_dir / "histories.csv", run.hist);
-      obs.on_frame(std::move(fr));
-    });
-  } catch (const SolverError& e) {
-    RunResult fail;
-    fail.out_dir = out_dir;
-    fail.cycles = run.stepper->cycle();
-    fail.wall_s = std::chrono::duration<double>(Clock::now() - run.start).count();
-    run.fill_summary(fail, "failed");
-    fail.summary.set("error", std::string(e.what()));
-    if (opt.write_files) {
-      io::write_history_csv(out_dir / "histories.csv", run.hist);
-      io::write_summary_json(out_dir / "summary.json", fail.summary);
-    }
-    obs.on_log(LogLevel::error, e.what());
-    throw;
-  }
-  r.out_dir = out_dir;
-  run.fill_summary(r, r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"));
-  if (opt.write_files) {
-    io::write_history_csv(out_dir / "histories.csv", run.hist);
-    io::write_summary_json(out_dir / "summary.json", r.summary);
-  }
-  r.history = std::move(run.hist);
-  return r;
+  return run_with_outputs(run, c, out_dir, obs, opt.write_files);
 }
 
 } // namespace si::driver

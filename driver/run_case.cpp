@@ -2,10 +2,7 @@
 
 #include "core/error.hpp"
 #include "driver/progress.hpp"
-#include "io/case_file.hpp"
-#include "io/file_util.hpp"
-#include "io/history_io.hpp"
-#include "io/results_writer.hpp"
+#include "driver/run_common.hpp"
 #include "meshing/projectile.hpp"
 
 #include <algorithm>
@@ -204,6 +201,9 @@ struct Runner {
     record();
   }
 
+  long long cycle() const { return solver->cycle(); }
+  std::shared_ptr<Frame> frame() const { return make_frame(*solver, t_shift); }
+
   double energy_total() const {
     const auto& T = solver->totals();
     return solver->kinetic_energy() + solver->internal_energy() + T.hourglass_work_J +
@@ -266,7 +266,7 @@ struct Runner {
     double next_out = 0;
     start = Clock::now();
     auto emit = [&] {
-      on_frame(*solver);
+      on_frame();
       next_out += out_dt;
     };
     emit();
@@ -378,55 +378,24 @@ RunResult simulate(const Case& c, RunObserver& obs, const SimulateOptions& opt) 
   const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
   Runner run(c, obs, opt);
   omp_set_num_threads(threads);
-  RunResult r = run.loop([&](const euler::EulerSolver& s) {
-    if (opt.keep_frames) obs.on_frame(make_frame(s, run.t_shift));
+  RunResult r = run.loop([&] {
+    if (opt.keep_frames) obs.on_frame(run.frame());
   });
-  run.fill_summary(r, r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"));
+  run.fill_summary(r, run_status(r));
   r.history = std::move(run.hist);
   return r;
 }
 
 RunResult run_case(const Case& c, const fs::path& out_dir, RunObserver& obs) {
   if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (!fs::is_directory(out_dir))
-    throw io::FileError("cannot create run folder " + out_dir.string() + ": " + ec.message());
-  io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
+  prepare_run_dir(c, out_dir);
   SimulateOptions opt;
   const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
   Runner run(c, obs, opt);
   omp_set_num_threads(threads); // Gmsh (meshing) may have changed the OpenMP thread count
   if (!c.euler.cells[0] && c.projectile.resolved.viscosity_Pa_s != 0.0)
     obs.on_log(LogLevel::warning, "gelatin viscosity is not modelled by the Euler solver yet");
-  std::unique_ptr<io::ResultWriter> writer;
-  if (c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
-  RunResult r;
-  try {
-    r = run.loop([&](const euler::EulerSolver& s) {
-      auto fr = make_frame(s, run.t_shift);
-      if (writer) writer->write_frame(*fr);
-      io::write_history_csv(out_dir / "histories.csv", run.hist);
-      obs.on_frame(std::move(fr));
-    });
-  } catch (const SolverError& e) {
-    RunResult fail;
-    fail.out_dir = out_dir;
-    fail.cycles = run.solver->cycle();
-    fail.wall_s = std::chrono::duration<double>(Clock::now() - run.start).count();
-    run.fill_summary(fail, "failed");
-    fail.summary.set("error", std::string(e.what()));
-    io::write_history_csv(out_dir / "histories.csv", run.hist);
-    io::write_summary_json(out_dir / "summary.json", fail.summary);
-    obs.on_log(LogLevel::error, e.what());
-    throw;
-  }
-  r.out_dir = out_dir;
-  run.fill_summary(r, r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"));
-  io::write_history_csv(out_dir / "histories.csv", run.hist);
-  io::write_summary_json(out_dir / "summary.json", r.summary);
-  r.history = std::move(run.hist);
-  return r;
+  return run_with_outputs(run, c, out_dir, obs, true);
 }
 
 } // namespace si::driver

@@ -1,0 +1,80 @@
+#pragma once
+// What every file-writing driver loop (rigid plate, coupled) shares: the run folder with the case
+// in it, and the finish that writes histories.csv and summary.json also when the solver breaks
+// down, so that a failed run stays readable (DESIGN: robustness).
+#include "core/case.hpp"
+#include "core/error.hpp"
+#include "core/run.hpp"
+#include "driver/run_case.hpp"
+#include "io/case_file.hpp"
+#include "io/file_util.hpp"
+#include "io/history_io.hpp"
+#include "io/results_writer.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+
+namespace si::driver {
+
+/// Creates `out_dir` and writes the case there as case.toml (what was run, next to its results).
+inline void prepare_run_dir(const Case& c, const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (!std::filesystem::is_directory(out_dir))
+    throw io::FileError("cannot create run folder " + out_dir.string() + ": " + ec.message());
+  io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
+}
+
+/// The summary's status of a run that ended without a SolverError.
+inline std::string run_status(const RunResult& r) {
+  return r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped");
+}
+
+/// Runs `run.loop(on_frame)` and, when `write_files`, writes each frame (if the case asks for
+/// frames) and the histories at each output, then histories.csv and summary.json at the end.
+/// A SolverError writes them with status "failed" and the error, is logged, and is rethrown.
+/// `Runner` has: loop(on_frame), frame(), cycle(), hist, start (steady_clock) and
+/// fill_summary(RunResult&, status).
+template <class Runner>
+RunResult run_with_outputs(Runner& run, const Case& c, const std::filesystem::path& out_dir,
+                           RunObserver& obs, bool write_files) {
+  std::unique_ptr<io::ResultWriter> writer;
+  if (write_files && c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
+  const auto write_histories = [&] {
+    if (write_files) io::write_history_csv(out_dir / "histories.csv", run.hist);
+  };
+  const auto write_summary = [&](const RunResult& r) {
+    write_histories();
+    if (write_files) io::write_summary_json(out_dir / "summary.json", r.summary);
+  };
+  RunResult r;
+  try {
+    r = run.loop([&] {
+      auto fr = run.frame();
+      if (writer) writer->write_frame(*fr);
+      write_histories();
+      obs.on_frame(std::move(fr));
+    });
+  } catch (const SolverError& e) {
+    RunResult fail;
+    fail.out_dir = out_dir;
+    fail.cycles = run.cycle();
+    fail.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
+    run.fill_summary(fail, "failed");
+    fail.summary.set("error", std::string(e.what()));
+    write_summary(fail);
+    obs.on_log(LogLevel::error, e.what());
+    throw;
+  }
+  r.out_dir = out_dir;
+  run.fill_summary(r, run_status(r));
+  write_summary(r);
+  r.history = std::move(run.hist);
+  return r;
+}
+
+} // namespace si::driver
