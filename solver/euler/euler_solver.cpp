@@ -721,9 +721,10 @@ void EulerSolver::sweep(int d) {
           const bool outward = (a == 0) ? dvol < 0 : dvol > 0;
           double vc = 0;
           for (int m = 0; m < nm; ++m) vc += vol_[m][ci];
-          // A cell draining through both of its d faces shares its content between them
-          // (as for interior donors below).
-          const double dv_other = dv[dvol > 0 ? f - fs[d] : f + fs[d]];
+          // A cell draining through both of its d faces shares its content between them (as
+          // for interior donors below); only outward flow has a donor (and, at a == 0, an
+          // "other" face: inward there it would be a = -1).
+          const double dv_other = outward ? dv[dvol > 0 ? f - fs[d] : f + fs[d]] : 0.0;
           const double other_out = dvol > 0 ? std::max(-dv_other, 0.0) : std::max(dv_other, 0.0);
           const double share = adv / (adv + other_out);
           double fmsum = 0;

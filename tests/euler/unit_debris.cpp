@@ -24,7 +24,8 @@ MaterialModel gel() {
 }
 
 // Spray: every third cell holds a trace (volume fraction 1e-8 .. 1e-3), the centre a blob;
-// node velocities point away from the centre (0-300 m/s) with a random part.
+// node velocities point away from the centre (0-300 m/s) with a random part (seed 3: towards
+// it in x, so that material also flows in through outflow faces).
 EulerSolver spray(unsigned seed) {
   si::GridSpec g;
   g.cells = {18, 18, 18};
@@ -50,6 +51,7 @@ EulerSolver spray(unsigned seed) {
         const double r[3] = {i - 9.0, j - 9.0, k - 9.0};
         double u[3];
         for (int d = 0; d < 3; ++d) u[d] = 300 * r[d] / 9.0 + 60 * (u01(rng) - 0.5);
+        if (seed == 3) u[0] = -u[0]; // converging in x: void flows in through the x faces
         s.set_node_velocity(n, u[0], u[1], u[2]);
       }
   s.initialise();
