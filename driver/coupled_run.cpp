@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "coupling/coupling.hpp"
+#include "driver/euler_frame.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_common.hpp"
 #include "meshing/targets.hpp"
@@ -253,8 +254,8 @@ struct CoupledRunner {
     mass_beyond = gelatin_beyond() + out_beyond;
     const double ecpl = stepper->coupling().totals().energy_J();
     const double etot = e.kinetic_energy() + e.internal_energy() + T.hourglass_work_J +
-                        T.boundary_energy_J + T.remap_ke_lost_J + en.total() - en.external_work +
-                        ecpl;
+                        T.boundary_energy_J + T.remap_ke_lost_J + T.debris_energy_J + en.total() -
+                        en.external_work + ecpl;
     double redge = 0;
     for (std::size_t n = 0; n < shell->num_nodes(); ++n) redge += shell->reaction_[3 * n + 2];
     hist.append({stepper->time(),
@@ -295,24 +296,7 @@ struct CoupledRunner {
     ShellFrame sf;
     shell->fill_frame(sf);
     fr->shell = std::move(sf);
-    // Minimal grid part (run_case.cpp's make_frame is file-local there).
-    GridFrame g;
-    g.cells = grid.cells, g.origin = grid.origin, g.spacing = grid.spacing;
-    const std::size_t nc = grid.num_cells();
-    const double v0 = euler->cell_volume();
-    for (int m = 0; m < euler->num_materials(); ++m) {
-      FieldArray f{"vf_" + euler->materials()[m].name, "1", 1, std::vector<double>(nc)};
-      for (std::size_t c = 0; c < nc; ++c) f.values[c] = euler->volume(m)[c] / v0;
-      g.cell_fields.push_back(std::move(f));
-    }
-    g.cell_fields.push_back(
-        {"pressure", "Pa", 1, {euler->pressure().begin(), euler->pressure().end()}});
-    const std::size_t nn = euler->num_nodes();
-    FieldArray vel{"velocity", "m/s", 3, std::vector<double>(3 * nn)};
-    for (std::size_t n = 0; n < nn; ++n)
-      for (int d = 0; d < 3; ++d) vel.values[3 * n + d] = euler->velocity(d)[n];
-    g.point_fields.push_back(std::move(vel));
-    fr->grid = std::move(g);
+    fr->grid = euler_grid_frame(*euler);
     return fr;
   }
 
@@ -387,7 +371,8 @@ struct CoupledRunner {
     S.set("energy.error_rel", ee && !ee->values.empty() ? ee->values.back() : 0.0);
     S.set("energy.initial_J", e0);
     S.set("energy.coupling_J", stepper->coupling().totals().energy_J());
-    const double m_now = euler->total_mass(0) + euler->totals().outflow_mass_kg[0];
+    const auto& Tm = euler->totals();
+    const double m_now = euler->total_mass(0) + Tm.outflow_mass_kg[0] + Tm.debris_mass_kg[0];
     S.set("mass.error_rel", std::abs(m_now - mass0) / mass0);
   }
 };

@@ -1,6 +1,7 @@
 #include "driver/run_case.hpp"
 
 #include "core/error.hpp"
+#include "driver/euler_frame.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_common.hpp"
 #include "meshing/projectile.hpp"
@@ -100,28 +101,7 @@ std::shared_ptr<Frame> make_frame(const euler::EulerSolver& s, double t_shift) {
   auto fr = std::make_shared<Frame>();
   fr->time = s.time() - t_shift;
   fr->cycle = s.cycle();
-  GridFrame g;
-  g.cells = s.grid().cells;
-  g.origin = s.grid().origin;
-  g.spacing = s.grid().spacing;
-  const std::size_t nc = s.grid().num_cells();
-  const double v0 = s.cell_volume();
-  for (int m = 0; m < s.num_materials(); ++m) {
-    FieldArray f{"vf_" + s.materials()[m].name, "1", 1, std::vector<double>(nc)};
-    for (std::size_t c = 0; c < nc; ++c) f.values[c] = s.volume(m)[c] / v0;
-    g.cell_fields.push_back(std::move(f));
-  }
-  FieldArray rho{"density", "kg/m^3", 1, std::vector<double>(nc, 0.0)};
-  for (int m = 0; m < s.num_materials(); ++m)
-    for (std::size_t c = 0; c < nc; ++c) rho.values[c] += s.mass(m)[c] / v0;
-  g.cell_fields.push_back(std::move(rho));
-  g.cell_fields.push_back({"pressure", "Pa", 1, {s.pressure().begin(), s.pressure().end()}});
-  const std::size_t nn = s.num_nodes();
-  FieldArray vel{"velocity", "m/s", 3, std::vector<double>(3 * nn)};
-  for (std::size_t n = 0; n < nn; ++n)
-    for (int d = 0; d < 3; ++d) vel.values[3 * n + d] = s.velocity(d)[n];
-  g.point_fields.push_back(std::move(vel));
-  fr->grid = std::move(g);
+  fr->grid = euler_grid_frame(s);
   return fr;
 }
 
@@ -207,7 +187,7 @@ struct Runner {
   double energy_total() const {
     const auto& T = solver->totals();
     return solver->kinetic_energy() + solver->internal_energy() + T.hourglass_work_J +
-           T.boundary_energy_J + T.remap_ke_lost_J;
+           T.boundary_energy_J + T.remap_ke_lost_J + T.debris_energy_J;
   }
 
   void record() {
@@ -335,7 +315,8 @@ struct Runner {
       if (const auto* b = hist.find("momentum_balance_rel"); b && !b->values.empty())
         S.set("momentum.balance_rel", b->values.back());
     }
-    const double m_now = solver->total_mass(0) + solver->totals().outflow_mass_kg[0];
+    const auto& Tm = solver->totals();
+    const double m_now = solver->total_mass(0) + Tm.outflow_mass_kg[0] + Tm.debris_mass_kg[0];
     S.set("mass.error_rel", std::abs(m_now * model.symmetry_factor - mass_full) / mass_full);
   }
 };

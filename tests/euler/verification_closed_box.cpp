@@ -55,7 +55,7 @@ TEST(ClosedBox, MassExactMomentumEqualsWallImpulse) {
   }
   EXPECT_GT(imp_mag, 0.2 * pmag); // the sphere really hit the walls
   const double e1 = s.kinetic_energy() + s.internal_energy() + T.hourglass_work_J +
-                    T.boundary_energy_J + T.remap_ke_lost_J;
+                    T.boundary_energy_J + T.remap_ke_lost_J + T.debris_energy_J;
   std::printf("closed box: t=%.3e s, %lld cycles, mass err %.2e, momentum err %.2e, energy err %.2e"
               " (KE %.3f->%.3f J, hourglass %.3e J, wall %.3e J)\n",
               s.time(), s.cycle(), std::abs(s.total_mass(0) - m0) / m0,

@@ -337,8 +337,8 @@ def run_context(run_dir):
         "p_cutoff": case["projectile"].get("resolved", {}).get("pressure_cutoff_Pa", -1e12),
         "cell_size": case["euler"]["cell_size_m"],
         "cells": tuple(int(c) for c in summary["grid"]["cells"].split(" x ")),
-        # The coupled driver's frames carry no density yet (driver/coupled_run.cpp).
-        "density_expected": kind == "rigid_plate",
+        # Both drivers write the same grid arrays (driver/euler_frame.cpp).
+        "density_expected": True,
     }
     if kind != "rigid_plate":
         ctx["elements"] = summary["shell"]["elements"]
