@@ -66,6 +66,7 @@ EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materi
     u_[d].assign(nn_, 0.0);
     unew_[d].assign(nn_, 0.0);
     f_[d].assign(nn_, 0.0);
+    fhg_[d].assign(nn_, 0.0);
     dvf_[d].assign(nf_[d], 0.0);
   }
   nmass_.assign(nn_, 0.0);
@@ -104,7 +105,7 @@ std::size_t EulerSolver::memory_bytes() const {
   }
   add(p_), add(ph_), add(q_), add(rho_c_), add(c_c_), add(hg_), add(nmass_), add(dke_);
   add(fmass_), add(plane_sum_), add(plane_sum2_), add(debris_sum_);
-  for (int d = 0; d < 3; ++d) add(u_[d]), add(unew_[d]), add(f_[d]), add(dvf_[d]);
+  for (int d = 0; d < 3; ++d) add(u_[d]), add(unew_[d]), add(f_[d]), add(fhg_[d]), add(dvf_[d]);
   for (const auto& g : psi_) add(g);
   return n;
 }
@@ -392,7 +393,9 @@ void EulerSolver::cell_pass() {
 }
 
 // ----------------------------------------------------------------------------- lagrange step
-void EulerSolver::nodal_forces(const std::vector<double>& pcell) {
+void EulerSolver::nodal_forces(const std::vector<double>& pcell, bool gather_hourglass) {
+  // The hourglass corner forces do not change within a cycle: the first call gathers them into
+  // fhg_, the second reuses the nodal sums (one 192 B/cell stream fewer).
   const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
   const double area[3] = {dy * dz, dx * dz, dx * dy};
 #pragma omp parallel for schedule(static) if (par_)
@@ -403,22 +406,26 @@ void EulerSolver::nodal_forces(const std::vector<double>& pcell) {
       const int y0 = j - 1 < lo_[1] ? 1 : 0, y1 = j >= hi_[1] ? 0 : 1;
       for (int i = lo_[0]; i <= hi_[0]; ++i) {
         const int x0 = i - 1 < lo_[0] ? 1 : 0, x1 = i >= hi_[0] ? 0 : 1;
-        double fx = 0, fy = 0, fz = 0;
+        double fx = 0, fy = 0, fz = 0, hx = 0, hy = 0, hz = 0;
         for (int bz = z0; bz <= z1; ++bz)
           for (int by = y0; by <= y1; ++by)
             for (int bx = x0; bx <= x1; ++bx) {
               const std::size_t c = grid_.index(i - 1 + bx, j - 1 + by, k - 1 + bz);
               if (rho_c_[c] == 0.0) continue;
               const double s = 0.25 * (pcell[c] + q_[c]);
-              // The node is corner (1-bx, 1-by, 1-bz) of this cell.
-              const int a = (1 - bx) + 2 * (1 - by) + 4 * (1 - bz);
-              const double* hg = &hg_[24 * c + 3 * a];
-              fx += (bx == 0 ? s : -s) * area[0] - hg[0];
-              fy += (by == 0 ? s : -s) * area[1] - hg[1];
-              fz += (bz == 0 ? s : -s) * area[2] - hg[2];
+              fx += (bx == 0 ? s : -s) * area[0];
+              fy += (by == 0 ? s : -s) * area[1];
+              fz += (bz == 0 ? s : -s) * area[2];
+              if (gather_hourglass) {
+                // The node is corner (1-bx, 1-by, 1-bz) of this cell.
+                const int a = (1 - bx) + 2 * (1 - by) + 4 * (1 - bz);
+                const double* hg = &hg_[24 * c + 3 * a];
+                hx -= hg[0], hy -= hg[1], hz -= hg[2];
+              }
             }
         const std::size_t nd = node_index(i, j, k);
-        f_[0][nd] = fx, f_[1][nd] = fy, f_[2][nd] = fz;
+        if (gather_hourglass) fhg_[0][nd] = hx, fhg_[1][nd] = hy, fhg_[2][nd] = hz;
+        f_[0][nd] = fx + fhg_[0][nd], f_[1][nd] = fy + fhg_[1][nd], f_[2][nd] = fz + fhg_[2][nd];
       }
     }
   }
@@ -533,12 +540,12 @@ void EulerSolver::lagrange_step(double dt) {
   // u -> unew, and the cells' volume and energy change with the mean velocity (u + unew) / 2, so
   // the work the nodes receive is exactly the internal energy the cells lose.
   // 1. Predictor: half a step with the forces of p^n.
-  nodal_forces(p_);
+  nodal_forces(p_, true);
   kick(0.5 * dt);
   face_fluxes(false, 0.5 * dt);
   half_step_pressure();
   // 2. Corrector: forces of p^{n+1/2}, full kick, mean-velocity face fluxes.
-  nodal_forces(ph_);
+  nodal_forces(ph_, false);
   kick(dt);
   face_fluxes(true, dt);
   // The wall reaction is the constraint impulse.

@@ -137,7 +137,7 @@ private:
   void update_parallel();
   void apply_velocity_bc(bool tally);
   void sweep(int d);
-  void nodal_forces(const std::vector<double>& pcell);
+  void nodal_forces(const std::vector<double>& pcell, bool gather_hourglass);
   void kick(double dt);
   void face_fluxes(bool average, double dt);
   void half_step_pressure();
@@ -163,7 +163,7 @@ private:
   std::vector<double> p_, ph_, q_, rho_c_, c_c_;
   std::vector<double> hg_; ///< 24 per cell: hourglass corner forces (8 corners x 3)
   // nodal state
-  std::array<std::vector<double>, 3> u_, unew_, f_;
+  std::array<std::vector<double>, 3> u_, unew_, f_, fhg_; ///< fhg_: nodal hourglass force
   std::vector<double> nmass_, dke_;
   // face work arrays
   std::array<std::vector<double>, 3> dvf_;        ///< Lagrangian face volume fluxes per direction
