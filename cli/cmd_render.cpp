@@ -5,9 +5,13 @@
 #include "io/results_reader.hpp"
 #include "render/renderer.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/core.h>
+#include <optional>
+#include <string>
+#include <utility>
 
 namespace si::cli {
 
@@ -22,11 +26,34 @@ std::string default_field(const Frame& f) {
   return f.shell->cell_fields.empty() ? "" : f.shell->cell_fields.front().name;
 }
 
+std::optional<std::pair<double, double>> parse_range(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  const auto colon = text.find(':', 1); // from 1: a MIN of "-1e-3" has no colon of its own
+  auto number = [&](const std::string& part, double& v) {
+    if (part.empty()) return false;
+    std::size_t used = 0;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::exception&) {
+      return false;
+    }
+    return used == part.size() && std::isfinite(v);
+  };
+  double lo = 0, hi = 0;
+  if (colon == std::string::npos || !number(text.substr(0, colon), lo) ||
+      !number(text.substr(colon + 1), hi))
+    throw InputError("", 0, "--range", "expected MIN:MAX (two numbers), got '" + text + "'");
+  if (!(lo < hi))
+    throw InputError("", 0, "--range", fmt::format("MIN must be below MAX, got {:g}:{:g}", lo, hi));
+  return std::pair{lo, hi};
+}
+
 } // namespace
 
 void add_render_command(CLI::App& app) {
   struct Options {
-    std::string run_dir, field, view = "iso", size = "1600x1200", output, sequence;
+    std::string run_dir, field, view = "iso", size = "1600x1200", output, sequence, range;
+    double deform_scale = 1.0;
     int frame = -1;
     double time = -1;
     int component = -1;
@@ -50,9 +77,18 @@ void add_render_command(CLI::App& app) {
   auto* o = cmd->add_option("-o,--output", opt->output,
                             "PNG file (default RUN_DIR/images/<field>_<view>_NNNN.png)");
   cmd->add_option("--sequence", opt->sequence, "render every frame into this folder")->excludes(o);
+  cmd->add_option("--range", opt->range,
+                  "fixed colour range MIN:MAX (default: 0:1 for damage, else the frame's range)");
+  cmd->add_option("--deform-scale", opt->deform_scale,
+                  "draw the shell at X0 + S * displacement (1 as computed, 0 undeformed)")
+      ->capture_default_str();
   cmd->add_flag("--no-gelatin", opt->no_gelatin, "leave out the gelatin surface");
   cmd->add_flag("--show-eroded", opt->show_eroded, "draw eroded elements too");
   cmd->callback([opt, field_opt] {
+    const std::optional<std::pair<double, double>> range = parse_range(opt->range);
+    if (!std::isfinite(opt->deform_scale) || opt->deform_scale < 0)
+      throw InputError("", 0, "--deform-scale",
+                       fmt::format("expected a finite S >= 0, got {}", opt->deform_scale));
     const fs::path run(opt->run_dir);
     const io::ResultReader reader(run);
     if (reader.frames().empty())
@@ -87,6 +123,8 @@ void add_render_command(CLI::App& app) {
     scene.component = opt->component;
     scene.show_gelatin = !opt->no_gelatin;
     scene.hide_eroded = !opt->show_eroded;
+    scene.range = range;
+    scene.deform_scale = opt->deform_scale;
 
     render::DisplayGuard display; // before any VTK window: VTK aborts without an X server
     render::OffscreenRenderer renderer(w, h);
@@ -94,6 +132,8 @@ void add_render_command(CLI::App& app) {
       const Frame frame = reader.load(i);
       scene.field = field_opt->count() == 0 ? default_field(frame) : opt->field;
       scene.title = fmt::format("{}   t = {:.3f} ms", info.case_name, frame.time * 1e3);
+      if (opt->deform_scale != 1.0)
+        scene.title += fmt::format("   deformation x {:g}", opt->deform_scale);
       try {
         renderer.set_frame(frame, scene);
       } catch (const std::invalid_argument& e) {

@@ -13,5 +13,6 @@ void add_calibrate_command(CLI::App& app);
 void add_threshold_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_history_command(CLI::App& app);
 
 } // namespace si::cli

@@ -14,6 +14,7 @@
 #include <vtkCellData.h>
 #include <vtkCellDataToPointData.h>
 #include <vtkCellPicker.h>
+#include <vtkCleanPolyData.h>
 #include <vtkClipPolyData.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCutter.h>
@@ -25,6 +26,7 @@
 #include <vtkPNGWriter.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
@@ -139,6 +141,7 @@ struct OffscreenRenderer::Impl {
   vtkNew<vtkCellPicker> picker;
   vtkNew<vtkPlane> section_plane;
   vtkSmartPointer<vtkPolyData> shell_pd;
+  std::optional<std::pair<double, double>> range; ///< of the fringe drawn
   View view = View::iso;
   bool rendered = false;
   int width = 0, height = 0;
@@ -242,6 +245,7 @@ struct OffscreenRenderer::Impl {
     }
     if (o.range) std::tie(lo, hi) = *o.range;
     if (!(hi > lo)) hi = lo + (lo == 0.0 ? 1.0 : std::abs(lo) * 1e-6);
+    range = {lo, hi};
     lut->RemoveAllPoints();
     lut->SetColorSpaceToRGB();
     constexpr int n = 32;
@@ -267,6 +271,7 @@ struct OffscreenRenderer::Impl {
 
   void build_shell(const ShellFrame& s, const SceneOptions& o) {
     shell_pd = io::shell_to_polydata(s, o.hide_eroded);
+    if (o.deform_scale != 1.0) deform(s, o.deform_scale);
     shell_mapper->SetInputData(shell_pd);
     shell_mapper->ScalarVisibilityOff();
     bar->VisibilityOff();
@@ -292,6 +297,18 @@ struct OffscreenRenderer::Impl {
       shell_mapper->InterpolateScalarsBeforeMappingOn();
     }
     shell_actor->VisibilityOn();
+  }
+
+  /// Points at X0 + scale u = x + (scale - 1) u; the polydata keeps every node, eroded or not.
+  void deform(const ShellFrame& s, double scale) {
+    const FieldArray* u = find_field(s.point_fields, "displacement");
+    if (!u || u->components != 3 || u->values.size() != 3 * s.x.size()) return;
+    vtkPoints* pts = shell_pd->GetPoints();
+    const double k = scale - 1.0;
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      pts->SetPoint(static_cast<vtkIdType>(i), s.x[i] + k * u->values[3 * i],
+                    s.y[i] + k * u->values[3 * i + 1], s.z[i] + k * u->values[3 * i + 2]);
+    pts->Modified();
   }
 
   void build_gelatin(const GridFrame& g, const SceneOptions& o) {
@@ -405,6 +422,7 @@ void OffscreenRenderer::set_frame(const Frame& frame, const SceneOptions& option
   m.bar->VisibilityOff();
   m.slice_actor->VisibilityOff();
   m.shell_pd = nullptr;
+  m.range.reset();
   m.set_section(frame, options.view == View::section);
   if (frame.shell) m.build_shell(*frame.shell, options);
   if (frame.grid && options.show_gelatin) m.build_gelatin(*frame.grid, options);
@@ -480,6 +498,28 @@ std::array<int, 4> OffscreenRenderer::colour_bar_box() const {
   return {
       static_cast<int>(Impl::bar_x0 * m.width), static_cast<int>((1.0 - Impl::bar_y1) * m.height),
       static_cast<int>(Impl::bar_x1 * m.width), static_cast<int>((1.0 - Impl::bar_y0) * m.height)};
+}
+
+} // namespace si::render
+
+namespace si::render {
+
+std::optional<std::pair<double, double>> OffscreenRenderer::colour_range() const {
+  return impl_->range;
+}
+
+std::optional<std::array<double, 6>> OffscreenRenderer::shell_bounds() const {
+  const Impl& m = *impl_;
+  if (!m.shell_pd || !m.shell_actor->GetVisibility() || m.shell_pd->GetNumberOfCells() == 0)
+    return std::nullopt;
+  // The cells' points only: the polydata also holds the nodes of eroded (hidden) elements.
+  vtkNew<vtkCleanPolyData> used;
+  used->SetInputData(m.shell_pd);
+  used->PointMergingOff();
+  used->Update();
+  std::array<double, 6> b{};
+  used->GetOutput()->GetBounds(b.data());
+  return b;
 }
 
 } // namespace si::render

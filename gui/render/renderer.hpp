@@ -27,6 +27,9 @@ struct SceneOptions {
   bool hide_eroded = true;
   std::string title;                              ///< e.g. "plate_154  t = 0.50 ms"
   std::optional<std::pair<double, double>> range; ///< fixed colour range; default from data
+  /// Shell drawn at X0 + s u (u = the `displacement` point field): 1 as computed, 0 undeformed,
+  /// > 1 exaggerated. Without a displacement field the current positions are drawn.
+  double deform_scale = 1.0;
   double gelatin_opacity = 0.75; ///< < 1 lets the damage show through the projectile
 };
 
@@ -56,6 +59,10 @@ public:
   std::optional<int> pick_element(int x, int y);
   /// Pixel box of the colour bar (with its labels): x0, y0, x1, y1, top-left origin.
   std::array<int, 4> colour_bar_box() const;
+  /// Value range of the colour map and bar (min, max); nullopt when no fringe is drawn.
+  std::optional<std::pair<double, double>> colour_range() const;
+  /// Bounds of the drawn shell (xmin, xmax, ymin, ymax, zmin, zmax), m; nullopt without a shell.
+  std::optional<std::array<double, 6>> shell_bounds() const;
 
 private:
   struct Impl;

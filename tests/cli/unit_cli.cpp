@@ -1,6 +1,10 @@
 // The real softimpact executable: info output parses back, bad input gives exit code 2 with one
-// line naming file, line and key, and nothing is written.
+// line naming file, line and key, and nothing is written; history gives back the values written
+// per frame; render rejects a bad --range or --deform-scale.
+#include "../render/synthetic_frames.hpp"
 #include "io/case_file.hpp"
+#include "io/history_io.hpp"
+#include "io/results_writer.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -147,4 +151,91 @@ TEST_F(CliTest, MeshOfABadCaseExits2AndCreatesNothing) {
   const Result again = run(fmt::format("mesh '{}' -o '{}'", bad.string(), out.string()));
   EXPECT_EQ(again.rc, 2) << again.err;
   EXPECT_TRUE(fs::is_empty(out));
+}
+
+namespace {
+/// A run folder of 4 synthetic frames with known per-frame values (test::history_frame).
+fs::path write_history_run(const fs::path& dir) {
+  si::io::ResultWriter w(dir);
+  for (int k = 0; k < 4; ++k) w.write_frame(si::test::history_frame(k));
+  return dir;
+}
+} // namespace
+
+TEST_F(CliTest, HistoryWritesTheElementValueOfEveryFrame) {
+  const fs::path run_dir = write_history_run(dir_ / "run");
+  const fs::path csv = dir_ / "out" / "e17.csv", png = dir_ / "out" / "e17.png";
+  const Result r =
+      run(fmt::format("history '{}' --element 17 --field damage_mean -o '{}' --png '{}'",
+                      run_dir.string(), csv.string(), png.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(slurp(csv).substr(0, 25), "time [s],damage_mean [1]\n");
+  const si::History h = si::io::read_history_csv(csv);
+  ASSERT_EQ(h.rows(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(h.columns()[0].values[k], 5e-5 * k);
+    EXPECT_EQ(h.columns()[1].values[k], si::test::history_damage(k, 17)) << "frame " << k;
+  }
+  EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+
+  // Node 60 is the plate centre, dented by k mm at frame k.
+  const fs::path node_csv = dir_ / "n60.csv";
+  const Result n =
+      run(fmt::format("history '{}' --node 60 --field displacement --component 2 -o '{}'",
+                      run_dir.string(), node_csv.string()));
+  ASSERT_EQ(n.rc, 0) << n.err;
+  const si::History hn = si::io::read_history_csv(node_csv);
+  EXPECT_EQ(hn.columns()[1].name, "displacement_z");
+  EXPECT_EQ(hn.columns()[1].unit, "m");
+  ASSERT_EQ(hn.rows(), 4u);
+  EXPECT_NEAR(hn.columns()[1].values[3], -3e-3, 1e-15);
+}
+
+TEST_F(CliTest, HistoryBadInputExits2WithTheReason) {
+  const fs::path run_dir = write_history_run(dir_ / "run");
+  const std::string base =
+      fmt::format("history '{}' -o '{}' ", run_dir.string(), (dir_ / "h.csv").string());
+  const Result unknown = run(base + "--element 1 --field no_such");
+  EXPECT_EQ(unknown.rc, 2);
+  EXPECT_EQ(count_lines(unknown.err), 1) << unknown.err;
+  EXPECT_NE(unknown.err.find("shell_0000.vtu"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("available: damage_mean, failed_layers"), std::string::npos)
+      << unknown.err;
+  const Result range = run(base + "--element 100 --field damage_mean");
+  EXPECT_EQ(range.rc, 2);
+  EXPECT_NE(range.err.find("element 100 is out of range: the shell has 100 elements (0..99)"),
+            std::string::npos)
+      << range.err;
+  const Result node = run(base + "--node 121 --field velocity");
+  EXPECT_EQ(node.rc, 2);
+  EXPECT_NE(node.err.find("node 121 is out of range"), std::string::npos) << node.err;
+  const Result neither = run(base + "--field damage_mean");
+  EXPECT_EQ(neither.rc, 2);
+  EXPECT_NE(neither.err.find("give --element ID or --node ID"), std::string::npos) << neither.err;
+  EXPECT_EQ(run(base + "--element 1 --node 1 --field damage_mean").rc, 2);
+  const Result missing = run(fmt::format("history '{}' --element 1 --field damage_mean -o x.csv",
+                                         (dir_ / "nowhere").string()));
+  EXPECT_EQ(missing.rc, 2);
+  EXPECT_NE(missing.err.find("results.pvd"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir_ / "h.csv"));
+}
+
+TEST_F(CliTest, RenderRejectsABadRangeAndDeformScale) {
+  const fs::path run_dir = write_history_run(dir_ / "run");
+  const fs::path png = dir_ / "r.png";
+  for (const char* bad : {"0.1:0.1", "1:0", "0.5", "a:1", "0:1x"}) {
+    const Result r =
+        run(fmt::format("render '{}' --range {} -o '{}'", run_dir.string(), bad, png.string()));
+    EXPECT_EQ(r.rc, 2) << bad;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("'--range'"), std::string::npos) << r.err;
+  }
+  EXPECT_NE(run(fmt::format("render '{}' --range 1:0", run_dir.string()))
+                .err.find("MIN must be below MAX, got 1:0"),
+            std::string::npos);
+  const Result d =
+      run(fmt::format("render '{}' --deform-scale -1 -o '{}'", run_dir.string(), png.string()));
+  EXPECT_EQ(d.rc, 2);
+  EXPECT_NE(d.err.find("'--deform-scale'"), std::string::npos) << d.err;
+  EXPECT_FALSE(fs::exists(png));
 }

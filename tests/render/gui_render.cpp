@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -205,4 +206,112 @@ TEST_F(Render, UnknownFieldNamesTheAvailableOnes) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("damage_mean"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(Render, FixedRangeSaturatesTheTopColourAndRelabelsTheBar) {
+  // damage_mean of the synthetic plate: exp(-(r / 0.12)^2), so about a third of the visible
+  // elements exceed 0.1 but only those near the hole exceed 0.95.
+  const Frame f = test::synthetic_frame(2.5e-4, false);
+  OffscreenRenderer r(W, H);
+  SceneOptions o;
+  o.field = "damage_mean";
+  o.view = View::back;
+  r.set_frame(f, o);
+  ASSERT_TRUE(r.colour_range().has_value());
+  EXPECT_EQ(*r.colour_range(), std::make_pair(0.0, 1.0)); // damage: fixed 0..1 by default
+  const Image automatic = r.render();
+  o.range = std::make_pair(0.0, 0.1);
+  r.set_frame(f, o);
+  EXPECT_EQ(*r.colour_range(), std::make_pair(0.0, 0.1));
+  const Image clipped = r.render();
+  save_for_inspection(clipped, "damage_range_0_0.1.png");
+
+  const auto box = r.colour_bar_box();
+  const auto top = sequential_colour(1.0);
+  const int top_auto = count_near(automatic, top, 14, 0, 0, box[0], H);
+  const int top_clipped = count_near(clipped, top, 14, 0, 0, box[0], H);
+  // Elements with damage >= 0.1 (r <= 0.18 m) take the top colour: far more pixels than >= 0.95.
+  std::printf("top-colour pixels: auto %d, range 0:0.1 %d\n", top_auto, top_clipped);
+  EXPECT_GT(top_clipped, 5 * std::max(top_auto, 1) + 1000) << top_auto << " " << top_clipped;
+  // Every picked element with damage above 0.1 is drawn in the top colour, every one below in
+  // the colour of damage / 0.1.
+  const auto& damage = f.shell->cell_fields[0].values;
+  int checked = 0, matched = 0;
+  for (int y = 40; y < H - 40; y += 11)
+    for (int x = 40; x < box[0] - 10; x += 11)
+      if (const auto e = r.pick_element(x, y)) {
+        ++checked;
+        matched +=
+            dist(px(clipped, x, y), sequential_colour(std::min(damage[*e] / 0.1, 1.0))) <= 14;
+      }
+  EXPECT_GT(checked, 150);
+  EXPECT_GE(matched, checked * 9 / 10) << matched << " of " << checked;
+  // The bar keeps its colours but its labels change (1.00 -> 0.100 at the top, ...): the label
+  // column right of the bar differs between the images, the bar itself does not.
+  const int bar_right = box[0] + static_cast<int>(0.3 * (box[2] - box[0])) + 4;
+  int label_diff = 0;
+  for (int y = box[1]; y < box[3]; ++y)
+    for (int x = bar_right; x < box[2]; ++x)
+      label_diff +=
+          dist(px(automatic, x, y), {px(clipped, x, y)[0] / 255.0, px(clipped, x, y)[1] / 255.0,
+                                     px(clipped, x, y)[2] / 255.0}) > 40;
+  std::printf("label pixels changed: %d; elements in the clipped colour: %d of %d\n", label_diff,
+              matched, checked);
+  EXPECT_GT(label_diff, 30);
+  // A field with a data range: the fixed range replaces it exactly.
+  o.field = "membrane_force";
+  o.component = 0;
+  o.range.reset();
+  r.set_frame(f, o);
+  double fx_max = -INFINITY; // 1e5 * damage: the data's maximum, not a rounded one
+  for (std::size_t e = 0; e < damage.size(); ++e)
+    fx_max = std::max(fx_max, f.shell->cell_fields[2].values[3 * e]);
+  EXPECT_EQ(r.colour_range()->second, fx_max);
+  o.range = std::make_pair(-5e4, 2e4);
+  r.set_frame(f, o);
+  EXPECT_EQ(*r.colour_range(), std::make_pair(-5e4, 2e4));
+  o.field = "";
+  r.set_frame(f, o);
+  EXPECT_FALSE(r.colour_range().has_value());
+}
+
+TEST_F(Render, DeformScaleScalesTheOutOfPlaneExtent) {
+  // The synthetic plate is flat at t = 0 and dented by 20 mm: z = -w, displacement z = -w.
+  const Frame f = test::synthetic_frame(2.5e-4, false);
+  OffscreenRenderer r(W, H);
+  SceneOptions o;
+  o.view = View::iso;
+  o.hide_eroded = false; // the deepest node is at the eroded centre
+  auto z_extent = [&](double s) {
+    o.deform_scale = s;
+    r.set_frame(f, o);
+    const auto b = r.shell_bounds();
+    EXPECT_TRUE(b.has_value());
+    return b ? (*b)[5] - (*b)[4] : -1.0;
+  };
+  const double dz1 = z_extent(1.0), dz0 = z_extent(0.0), dz2 = z_extent(2.0), dz10 = z_extent(10.0);
+  EXPECT_NEAR(dz1, 0.02, 1e-4); // the dent, less the Gaussian's tail at the edge
+  EXPECT_LT(dz0, 1e-12);        // undeformed: the flat plate
+  EXPECT_NEAR(dz2, 2 * dz1, 1e-12);
+  EXPECT_NEAR(dz10, 10 * dz1, 1e-12);
+  // In-plane: x + (s - 1) 0.001 x, so the x extent changes by 0.1 % per unit of s.
+  o.deform_scale = 0;
+  r.set_frame(f, o);
+  EXPECT_NEAR((*r.shell_bounds())[1] - (*r.shell_bounds())[0], 0.6096 * 0.999, 1e-12);
+  // And the image shows it: seen edge-on (section view from -y), the exaggerated dent covers more
+  // pixels than the flat plate.
+  o.view = View::section;
+  o.field = "";
+  o.show_gelatin = false;
+  const Image bg = background();
+  auto covered = [&](double s) {
+    o.deform_scale = s;
+    r.set_frame(f, o);
+    r.reset_camera();
+    return count_different(r.render(), bg);
+  };
+  const int flat = covered(0.0), deep = covered(10.0);
+  std::printf("z extent s=0,1,2,10: %.3g %.6g %.6g %.6g m; edge-on pixels s=0 %d, s=10 %d\n", dz0,
+              dz1, dz2, dz10, flat, deep);
+  EXPECT_GT(deep, 3 * std::max(flat, 1)) << flat << " " << deep;
 }

@@ -101,4 +101,32 @@ inline Frame synthetic_frame(double time_s = 2.5e-4, bool with_grid = true) {
   return f;
 }
 
+/// Frame `k` of a synthetic run with known per-frame values (the history tests): time k * 5e-5 s,
+/// the plate dented by k mm (so displacement z of the centre node is -k mm) and damage_mean of
+/// element e set to history_damage(k, e).
+inline double history_damage(int k, int element) {
+  return 0.01 * k * k + 1e-4 * element;
+}
+inline Frame history_frame(int k, bool with_grid = false) {
+  Frame f;
+  f.time = 5e-5 * k;
+  f.cycle = 10 * k;
+  PlateSpec p;
+  p.n = 10;
+  p.dent_m = 1e-3 * k;
+  p.hole_radius_m = 0;
+  f.shell = synthetic_plate(p);
+  auto& damage = f.shell->cell_fields[0].values;
+  for (std::size_t e = 0; e < damage.size(); ++e)
+    damage[e] = history_damage(k, static_cast<int>(e));
+  if (with_grid) {
+    GridSpec g;
+    g.nx = g.ny = 6;
+    g.nz = 8;
+    g.cell_m = 0.02;
+    f.grid = synthetic_grid(g);
+  }
+  return f;
+}
+
 } // namespace si::test

@@ -1,0 +1,73 @@
+// softimpact history RUN_DIR --element ID | --node ID --field NAME: the value of one shell element
+// or node at every frame of results.pvd, as CSV (and a PNG plot); works with no DISPLAY.
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/field_history.hpp"
+#include "io/history_io.hpp"
+#include "render/plots.hpp"
+
+#include <filesystem>
+#include <fmt/core.h>
+
+namespace si::cli {
+
+namespace fs = std::filesystem;
+
+void add_history_command(CLI::App& app) {
+  struct Options {
+    std::string run_dir, field, output, png, size = "1000x650";
+    long long element = -1, node = -1;
+    int component = -1;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("history", "time history of one shell element or node across the "
+                                            "frames of a run, as CSV (and PNG)");
+  cmd->add_option("RUN_DIR", opt->run_dir, "result folder of a run (holds results.pvd)")
+      ->required();
+  auto* el = cmd->add_option("--element", opt->element, "element index (0-based, as picked)");
+  auto* nd = cmd->add_option("--node", opt->node, "node index (0-based)")->excludes(el);
+  cmd->add_option("--field", opt->field, "cell field (element) or point field (node)")->required();
+  cmd->add_option("--component", opt->component, "vector component (default: magnitude)");
+  cmd->add_option("-o,--output", opt->output, "CSV file: time [s], value [unit]")->required();
+  cmd->add_option("--png", opt->png, "also plot the history into this PNG");
+  cmd->add_option("--size", opt->size, "PNG size WxH")->capture_default_str();
+  cmd->callback([opt, el, nd] {
+    if (el->count() == 0 && nd->count() == 0)
+      throw InputError("", 0, "--element", "give --element ID or --node ID");
+    int w = 0, h = 0;
+    if (std::sscanf(opt->size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64)
+      throw InputError("", 0, "--size",
+                       "expected WxH with both at least 64, got '" + opt->size + "'");
+    const io::ResultReader reader{fs::path(opt->run_dir)};
+    const bool element = el->count() > 0;
+    const io::FieldHistory hist =
+        io::field_history(reader, element ? io::Entity::element : io::Entity::node,
+                          element ? opt->element : opt->node, opt->field, opt->component);
+    const fs::path csv(opt->output);
+    if (csv.has_parent_path()) fs::create_directories(csv.parent_path());
+    io::write_history_csv(csv, hist.to_history());
+    fmt::print("{}\n", csv.string());
+    if (opt->png.empty()) return;
+    render::Series s;
+    s.label = fmt::format("{} {}", element ? "element" : "node", hist.id);
+    s.colour = render::series_colour(0);
+    for (std::size_t i = 0; i < hist.time_s.size(); ++i) {
+      s.x.push_back(hist.time_s[i] * 1e3);
+      s.y.push_back(hist.value[i]);
+    }
+    s.points = hist.time_s.size() == 1; // one frame: a marker, a line needs two points
+    render::PlotSpec spec;
+    spec.title = fmt::format("{}: {} of {} {}", io::read_run_info(reader.directory()).case_name,
+                             hist.column, element ? "element" : "node", hist.id);
+    spec.x_label = "time [ms]";
+    spec.y_label = fmt::format("{} [{}]", hist.column, hist.unit);
+    spec.series.push_back(std::move(s));
+    const fs::path png(opt->png);
+    if (png.has_parent_path()) fs::create_directories(png.parent_path());
+    render::DisplayGuard display;
+    render::render_plot(spec, w, h).save_png(png.string());
+    fmt::print("{}\n", png.string());
+  });
+}
+
+} // namespace si::cli
