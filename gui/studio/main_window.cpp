@@ -137,8 +137,15 @@ MainWindow::MainWindow(QWidget* parent)
     if (paused) progress_label_->setText(progress_label_->text() + tr("  (paused)"));
   });
   connect(results_, &ResultsPanel::time_changed, plots_, &PlotPanel::set_cursor_time);
-  connect(results_->view(), &RenderView::element_picked, this,
-          [this](int e) { pick_label_->setText(describe_element(*results_->view(), e)); });
+  connect(results_->view(), &RenderView::element_picked, this, [this](int e) {
+    pick_label_->setText(describe_element(*results_->view(), e));
+    results_->set_history_target(si::io::Entity::element, e);
+  });
+  connect(results_, &ResultsPanel::history_ready, plots_, &PlotPanel::set_field_history);
+  connect(results_, &ResultsPanel::history_failed, this, [this](const QString& why) {
+    log_message(static_cast<int>(si::LogLevel::error), tr("history: %1").arg(why));
+    statusBar()->showMessage(tr("history: %1").arg(why), 8000);
+  });
 
   build_menus();
   resize(1500, 950);
@@ -300,6 +307,7 @@ bool MainWindow::start_run() {
   results_->clear();
   results_->set_title(run_name_);
   plots_->clear();
+  plots_->clear_field_history(); // of the previous run
   progress_->setValue(0);
   log_message(0, tr("run %1 -> %2").arg(run_name_, QString::fromStdString(run_dir_.string())));
   last_progress_ = {};
@@ -392,6 +400,7 @@ bool MainWindow::open_result(const QString& dir) {
     history_ = r.history;
     compare_history_.reset();
     results_->set_frames(std::move(r.frames), run_name_);
+    plots_->clear_field_history();
     if (history_)
       plots_->set_history(*history_);
     else

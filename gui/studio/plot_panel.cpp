@@ -34,10 +34,10 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("plotPanel");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  const char* titles[3] = {"Contact force", "Boundary reactions", "Energies"};
-  const char* names[3] = {"chartForce", "chartReactions", "chartEnergies"};
-  const char* units[3] = {"N", "N", "J"};
-  for (int i = 0; i < 3; ++i) {
+  const char* titles[4] = {"Contact force", "Boundary reactions", "Energies", "Element history"};
+  const char* names[4] = {"chartForce", "chartReactions", "chartEnergies", "chartHistory"};
+  const char* units[4] = {"N", "N", "J", "1"};
+  for (int i = 0; i < 4; ++i) {
     auto& c = charts_[i];
     c.chart = new QChart();
     c.chart->setTitle(tr(titles[i]));
@@ -58,29 +58,81 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     view->setMinimumHeight(150);
     view->setMinimumWidth(440);
     layout->addWidget(view);
+    if (i == kHistory) history_view_ = view;
   }
+  history_view_->hide();
   clear();
+  reset_chart(charts_[kHistory]);
+}
+
+void PlotPanel::reset_chart(Chart& c) {
+  c.chart->removeAllSeries(); // deletes them, the cursor too
+  c.cursor = new QLineSeries();
+  c.cursor->setName("cursor");
+  c.cursor->setObjectName("cursor");
+  c.cursor->setPen(QPen(Qt::darkGray, 1, Qt::DashLine));
+  c.chart->addSeries(c.cursor);
+  c.cursor->attachAxis(c.x);
+  c.cursor->attachAxis(c.y);
+  c.chart->legend()->markers(c.cursor).first()->setVisible(false);
+  c.ymin = 0;
+  c.ymax = 1;
+  c.empty = true;
+  c.xmax_ms = 0;
+  c.x->setRange(0, 1);
+  c.y->setRange(0, 1);
 }
 
 void PlotPanel::clear() {
   runs_.clear();
-  for (auto& c : charts_) {
-    c.chart->removeAllSeries(); // deletes them, the cursor too
-    c.cursor = new QLineSeries();
-    c.cursor->setName("cursor");
-    c.cursor->setObjectName("cursor");
-    c.cursor->setPen(QPen(Qt::darkGray, 1, Qt::DashLine));
-    c.chart->addSeries(c.cursor);
-    c.cursor->attachAxis(c.x);
-    c.cursor->attachAxis(c.y);
-    c.chart->legend()->markers(c.cursor).first()->setVisible(false);
-    c.ymin = 0;
-    c.ymax = 1;
-    c.empty = true;
-    c.xmax_ms = 0;
-    c.x->setRange(0, 1);
-    c.y->setRange(0, 1);
+  for (int i = 0; i < kHistory; ++i) reset_chart(charts_[i]);
+}
+
+void PlotPanel::clear_field_history() {
+  reset_chart(charts_[kHistory]);
+  history_view_->hide();
+}
+
+void PlotPanel::set_field_history(const si::io::FieldHistory& h) {
+  auto& c = charts_[kHistory];
+  reset_chart(c);
+  const bool element = h.entity == si::io::Entity::element;
+  const QString name = QString("%1 %2: %3")
+                           .arg(element ? "element" : "node")
+                           .arg(h.id)
+                           .arg(QString::fromStdString(h.column));
+  c.chart->setTitle(tr("%1 history").arg(element ? tr("Element") : tr("Node")));
+  c.y->setTitleText(
+      QString("%1 [%2]").arg(QString::fromStdString(h.column), QString::fromStdString(h.unit)));
+  auto* s = new QLineSeries();
+  s->setName(name);
+  s->setObjectName(name);
+  s->setPointsVisible(true); // one point per frame: the markers show where the data are
+  QList<QPointF> pts;
+  for (std::size_t i = 0; i < h.time_s.size(); ++i) pts.append({h.time_s[i] * 1e3, h.value[i]});
+  s->replace(pts);
+  c.chart->addSeries(s);
+  s->attachAxis(c.x);
+  s->attachAxis(c.y);
+  if (!h.value.empty()) {
+    const auto [lo, hi] = std::minmax_element(h.value.begin(), h.value.end());
+    const double pad = 0.05 * std::max(*hi - *lo, 1e-30);
+    c.ymin = *lo - pad;
+    c.ymax = *hi + pad;
+    c.empty = false;
+    c.xmax_ms = h.time_s.back() * 1e3;
+    c.x->setRange(std::min(0.0, h.time_s.front() * 1e3), c.xmax_ms > 0 ? c.xmax_ms : 1.0);
+    c.y->setRange(c.ymin, c.ymax);
   }
+  update_cursor(c);
+  history_view_->show();
+}
+
+QList<QPointF> PlotPanel::series_data(const QString& name) const {
+  for (const auto& c : charts_)
+    for (auto* s : c.chart->series())
+      if (s != c.cursor && s->objectName() == name) return static_cast<QLineSeries*>(s)->points();
+  return {};
 }
 
 void PlotPanel::set_history(const si::History& h, const QString& label) {

@@ -2,6 +2,7 @@
 // Force, boundary-reaction and energy plots (Qt Charts) of a run's History, with a vertical cursor
 // at the time shown in the 3-D view. Columns are sorted into the three charts by name.
 #include "core/history.hpp"
+#include "io/field_history.hpp"
 
 #include <QWidget>
 #include <filesystem>
@@ -26,6 +27,13 @@ public:
   void set_history(const si::History& h, const QString& label = {});
   void add_history(const si::History& h, const QString& label);
   void clear();
+  /// Shows the history of one element or node in a fourth chart (shown on first use), replacing
+  /// the one shown before; run histories (set_history) leave it alone. Series name:
+  /// "element 17: damage_mean" (the column name: damage_mean, displacement_z, ...).
+  void set_field_history(const si::io::FieldHistory& h);
+  void clear_field_history();
+  /// Points of a series as plotted (x in ms).
+  QList<QPointF> series_data(const QString& name) const;
   void set_cursor_time(double time_s);
   double cursor_time() const { return cursor_s_; }
 
@@ -44,7 +52,10 @@ private:
     bool empty = true;
   };
   void update_cursor(Chart& c);
-  Chart charts_[3];
+  static constexpr int kHistory = 3; ///< index of the element/node history chart
+  void reset_chart(Chart& c);
+  Chart charts_[4];
+  QWidget* history_view_ = nullptr;
   std::vector<std::pair<QString, si::History>> runs_;
   double cursor_s_ = 0;
 };

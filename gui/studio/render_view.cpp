@@ -80,6 +80,14 @@ std::array<int, 4> RenderView::colour_bar_box() const {
   return renderer_ ? renderer_->colour_bar_box() : std::array<int, 4>{0, 0, 0, 0};
 }
 
+std::optional<std::pair<double, double>> RenderView::colour_range() const {
+  return renderer_ && frame_ ? renderer_->colour_range() : std::nullopt;
+}
+
+std::optional<std::array<double, 6>> RenderView::shell_bounds() const {
+  return renderer_ && frame_ ? renderer_->shell_bounds() : std::nullopt;
+}
+
 std::optional<int> RenderView::pick(int x, int y) {
   if (!frame_) return std::nullopt;
   const double dpr = devicePixelRatioF();

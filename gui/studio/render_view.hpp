@@ -31,6 +31,10 @@ public:
   si::render::Image render_image(int width, int height);
   /// Colour bar box in image pixels (x0, y0, x1, y1; top-left origin).
   std::array<int, 4> colour_bar_box() const;
+  /// Range of the colour map drawn (nullopt: no fringe or nothing rendered yet).
+  std::optional<std::pair<double, double>> colour_range() const;
+  /// Bounds of the drawn shell (deformation scale applied), m.
+  std::optional<std::array<double, 6>> shell_bounds() const;
   /// Element under widget pixel (x, y), if any.
   std::optional<int> pick(int x, int y);
 

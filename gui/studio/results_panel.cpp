@@ -4,9 +4,12 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QTimer>
 #include <QToolButton>
@@ -121,6 +124,56 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   opts->addWidget(eroded_);
   top->addLayout(opts);
 
+  // Fringe range (auto = the renderer's default: 0..1 for damage, else the frame's range) and
+  // deformation scale, as in LS-PrePost's fringe-range and deformation-scale dialogs.
+  auto* post = new QHBoxLayout();
+  range_auto_ = new QCheckBox(tr("Auto range"), this);
+  range_auto_->setObjectName("rangeAuto");
+  range_auto_->setChecked(true);
+  auto number_box = [this](const char* name, double lo, double hi, int decimals) {
+    auto* b = new QDoubleSpinBox(this);
+    b->setObjectName(name);
+    b->setRange(lo, hi);
+    b->setDecimals(decimals);
+    b->setKeyboardTracking(false); // redraw when the number is complete, not per keystroke
+    return b;
+  };
+  range_min_ = number_box("rangeMin", -1e12, 1e12, 6);
+  range_max_ = number_box("rangeMax", -1e12, 1e12, 6);
+  range_max_->setValue(1.0);
+  range_min_->setEnabled(false);
+  range_max_->setEnabled(false);
+  deform_ = number_box("deformScale", 0.0, 1000.0, 2);
+  deform_->setValue(1.0);
+  deform_->setSingleStep(1.0);
+  deform_->setToolTip(tr("Shell drawn at X0 + scale x displacement (0: undeformed)"));
+  post->addWidget(range_auto_);
+  post->addWidget(new QLabel(tr("min"), this));
+  post->addWidget(range_min_, 1);
+  post->addWidget(new QLabel(tr("max"), this));
+  post->addWidget(range_max_, 1);
+  post->addSpacing(12);
+  post->addWidget(new QLabel(tr("Deformation x"), this));
+  post->addWidget(deform_);
+  top->addLayout(post);
+
+  // History of one element or node in the plot panel (the fringe's field).
+  auto* hist = new QHBoxLayout();
+  history_kind_ = new QComboBox(this);
+  history_kind_->setObjectName("historyKind");
+  history_kind_->addItems({tr("Element"), tr("Node")});
+  history_id_ = new QSpinBox(this);
+  history_id_->setObjectName("historyId");
+  history_id_->setRange(0, 0);
+  history_plot_ = new QPushButton(tr("Plot history of fringe"), this);
+  history_plot_->setObjectName("historyPlot");
+  hist->addWidget(new QLabel(tr("History:"), this));
+  hist->addWidget(history_kind_);
+  hist->addWidget(history_id_);
+  hist->addWidget(history_plot_);
+  hist->addStretch(1);
+  top->addLayout(hist);
+
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->setObjectName("viewSplitter");
   view_ = new RenderView(split);
@@ -151,6 +204,75 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   connect(view_kind_, &QComboBox::currentIndexChanged, this, [this] { show_current(); });
   connect(gelatin_, &QCheckBox::toggled, this, [this] { show_current(); });
   connect(eroded_, &QCheckBox::toggled, this, [this] { show_current(); });
+  connect(range_auto_, &QCheckBox::toggled, this, [this](bool on) { on_range_auto(on); });
+  for (auto* b : {range_min_, range_max_, deform_})
+    connect(b, &QDoubleSpinBox::valueChanged, this, [this] {
+      // min >= max draws the automatic range; the boxes say so in red.
+      const bool bad = range_min_->value() >= range_max_->value();
+      for (auto* r : {range_min_, range_max_}) {
+        r->setStyleSheet(bad ? "color: #b00020;" : "");
+        r->setToolTip(bad ? tr("min must be below max: the automatic range is drawn") : "");
+      }
+      show_current();
+    });
+  connect(history_kind_, &QComboBox::currentIndexChanged, this, [this] { update_history_limit(); });
+  connect(history_plot_, &QPushButton::clicked, this, [this] { plot_history(); });
+}
+
+void ResultsPanel::on_range_auto(bool automatic) {
+  range_min_->setEnabled(!automatic);
+  range_max_->setEnabled(!automatic);
+  if (!automatic) {
+    // Start from the range drawn now, so unticking changes nothing until a number is edited.
+    if (const auto r = view_->colour_range()) {
+      const QSignalBlocker a(range_min_), b(range_max_);
+      range_min_->setValue(r->first);
+      range_max_->setValue(r->second);
+    }
+  }
+  show_current();
+}
+
+void ResultsPanel::update_history_limit() {
+  int count = 0;
+  for (const auto& f : frames_)
+    if (f && f->shell) {
+      count = static_cast<int>(history_kind_->currentIndex() == 0 ? f->shell->quads.size()
+                                                                  : f->shell->x.size());
+      break;
+    }
+  history_id_->setRange(0, std::max(0, count - 1));
+  history_plot_->setEnabled(count > 0);
+}
+
+void ResultsPanel::set_history_target(si::io::Entity entity, int id) {
+  history_kind_->setCurrentIndex(entity == si::io::Entity::element ? 0 : 1);
+  history_id_->setValue(id);
+}
+
+bool ResultsPanel::plot_history() {
+  const auto o = scene_options();
+  const auto entity =
+      history_kind_->currentIndex() == 0 ? si::io::Entity::element : si::io::Entity::node;
+  if (o.field.empty()) {
+    emit history_failed(tr("choose a fringe field to plot its history"));
+    return false;
+  }
+  std::vector<const si::Frame*> frames;
+  for (const auto& f : frames_) frames.push_back(f.get());
+  try {
+    const auto h =
+        si::io::field_history(frames, entity, history_id_->value(), o.field, o.component);
+    if (h.time_s.empty()) {
+      emit history_failed(tr("no frame with a shell to take a history from"));
+      return false;
+    }
+    emit history_ready(h);
+    return true;
+  } catch (const std::exception& e) {
+    emit history_failed(QString::fromStdString(e.what()));
+    return false;
+  }
 }
 
 void ResultsPanel::clear() {
@@ -219,6 +341,7 @@ void ResultsPanel::refresh_fringes() {
   for (const auto& f : fringes_) fringe_->addItem(f.label);
   const int i = fringe_->findText(keep);
   fringe_->setCurrentIndex(i >= 0 ? i : (fringes_.size() > 1 ? 1 : 0));
+  update_history_limit();
 }
 
 bool ResultsPanel::select_fringe(const std::string& field, int component) {
@@ -263,6 +386,9 @@ si::render::SceneOptions ResultsPanel::scene_options() const {
   o.view = static_cast<si::render::View>(view_kind_->currentIndex());
   o.show_gelatin = gelatin_->isChecked();
   o.hide_eroded = eroded_->isChecked();
+  if (!range_auto_->isChecked() && range_min_->value() < range_max_->value())
+    o.range = std::make_pair(range_min_->value(), range_max_->value());
+  o.deform_scale = deform_->value();
   return o;
 }
 
@@ -275,6 +401,8 @@ void ResultsPanel::show_current() {
   const QString t = QString("t = %1 ms").arg(f->time * 1e3, 0, 'f', 3);
   time_label_->setText(t);
   opt.title = (title_.isEmpty() ? QString() : title_ + "  ").toStdString() + t.toStdString();
+  if (opt.deform_scale != 1.0)
+    opt.title += QString("  deformation x %1").arg(opt.deform_scale).toStdString();
   view_->set_frame(f, opt);
   if (!compare_frames_.empty()) {
     // The second run at the nearest output time.

@@ -2,6 +2,7 @@
 // Results of one run (and optionally a second one to compare): time slider and play, fringe
 // choice, gelatin / eroded / view options, and one or two RenderViews side by side.
 #include "core/frame.hpp"
+#include "io/field_history.hpp"
 #include "render/renderer.hpp"
 
 #include <QWidget>
@@ -12,6 +13,9 @@ class QSlider;
 class QLabel;
 class QComboBox;
 class QCheckBox;
+class QDoubleSpinBox;
+class QSpinBox;
+class QPushButton;
 class QToolButton;
 class QTimer;
 
@@ -56,12 +60,23 @@ public:
   RenderView* compare_view() const { return compare_view_; }
   bool comparing() const { return !compare_frames_.empty(); }
 
+  /// Time history of the current fringe at the element (cell field) or node (point field) chosen
+  /// in the history row, over the frames shown; emits history_ready, or history_failed with the
+  /// reason (unknown field for that kind, id out of range) and returns false.
+  bool plot_history();
+  /// The history row's id (the view's element pick sets it).
+  void set_history_target(si::io::Entity entity, int id);
+
 signals:
   void time_changed(double time_s);
+  void history_ready(const si::io::FieldHistory& history);
+  void history_failed(const QString& reason);
 
 private:
   void show_current();
   void refresh_fringes();
+  void on_range_auto(bool automatic);
+  void update_history_limit();
 
   std::vector<std::shared_ptr<const si::Frame>> frames_, compare_frames_;
   QString title_, compare_title_;
@@ -73,6 +88,13 @@ private:
   QComboBox* view_kind_;
   QCheckBox* gelatin_;
   QCheckBox* eroded_;
+  QCheckBox* range_auto_;
+  QDoubleSpinBox* range_min_;
+  QDoubleSpinBox* range_max_;
+  QDoubleSpinBox* deform_;
+  QComboBox* history_kind_;
+  QSpinBox* history_id_;
+  QPushButton* history_plot_;
   RenderView* view_;
   RenderView* compare_view_;
   std::vector<Fringe> fringes_;
