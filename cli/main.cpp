@@ -1,10 +1,9 @@
 // softimpact: command-line front end. Dispatch only; the work is in the libraries.
-#include <cstdio>
-
-#include <fmt/core.h>
-
 #include "commands.hpp"
 #include "core/error.hpp"
+
+#include <cstdio>
+#include <fmt/core.h>
 
 int main(int argc, char** argv) {
   CLI::App app{"SoftImpact: soft-projectile impact on composite structures (explicit ALE)"};
