@@ -3,8 +3,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/field_history.hpp"
-#include "io/history_io.hpp"
-#include "render/plots.hpp"
+#include "output_util.hpp"
 
 #include <filesystem>
 #include <fmt/core.h>
@@ -34,19 +33,13 @@ void add_history_command(CLI::App& app) {
   cmd->callback([opt, el, nd] {
     if (el->count() == 0 && nd->count() == 0)
       throw InputError("", 0, "--element", "give --element ID or --node ID");
-    int w = 0, h = 0;
-    if (std::sscanf(opt->size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64)
-      throw InputError("", 0, "--size",
-                       "expected WxH with both at least 64, got '" + opt->size + "'");
+    const auto size = parse_image_size(opt->size);
     const io::ResultReader reader{fs::path(opt->run_dir)};
     const bool element = el->count() > 0;
     const io::FieldHistory hist =
         io::field_history(reader, element ? io::Entity::element : io::Entity::node,
                           element ? opt->element : opt->node, opt->field, opt->component);
-    const fs::path csv(opt->output);
-    if (csv.has_parent_path()) fs::create_directories(csv.parent_path());
-    io::write_history_csv(csv, hist.to_history());
-    fmt::print("{}\n", csv.string());
+    write_csv_file(opt->output, hist.to_history());
     if (opt->png.empty()) return;
     render::Series s;
     s.label = fmt::format("{} {}", element ? "element" : "node", hist.id);
@@ -62,11 +55,7 @@ void add_history_command(CLI::App& app) {
     spec.x_label = "time [ms]";
     spec.y_label = fmt::format("{} [{}]", hist.column, hist.unit);
     spec.series.push_back(std::move(s));
-    const fs::path png(opt->png);
-    if (png.has_parent_path()) fs::create_directories(png.parent_path());
-    render::DisplayGuard display;
-    render::render_plot(spec, w, h).save_png(png.string());
-    fmt::print("{}\n", png.string());
+    write_plot_png(spec, opt->png, size);
   });
 }
 

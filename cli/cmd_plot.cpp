@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/history_io.hpp"
 #include "io/results_reader.hpp"
+#include "output_util.hpp"
 #include "render/plots.hpp"
 
 #include <filesystem>
@@ -29,10 +30,7 @@ void add_plot_command(CLI::App& app) {
     const fs::path csv = run / "histories.csv";
     if (!fs::is_regular_file(csv))
       throw InputError(csv.string(), 0, "", "no histories.csv: not a result folder");
-    int w = 0, h = 0;
-    if (std::sscanf(opt->size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64)
-      throw InputError("", 0, "--size",
-                       "expected WxH with both at least 64, got '" + opt->size + "'");
+    const auto [w, h] = parse_image_size(opt->size);
     const History hist = io::read_history_csv(csv);
     const auto plots = render::run_plots(hist, io::read_run_info(run));
     if (plots.empty())

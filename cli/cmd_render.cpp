@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/results_reader.hpp"
+#include "output_util.hpp"
 #include "render/renderer.hpp"
 
 #include <cmath>
@@ -93,10 +94,7 @@ void add_render_command(CLI::App& app) {
     const io::ResultReader reader(run);
     if (reader.frames().empty())
       throw InputError((run / "results.pvd").string(), 0, "", "results.pvd lists no frame");
-    int w = 0, h = 0;
-    if (std::sscanf(opt->size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64)
-      throw InputError("", 0, "--size",
-                       "expected WxH with both at least 64, got '" + opt->size + "'");
+    const auto [w, h] = parse_image_size(opt->size);
     const io::RunInfo info = io::read_run_info(run);
 
     std::vector<std::size_t> which;

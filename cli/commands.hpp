@@ -14,5 +14,6 @@ void add_threshold_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_history_command(CLI::App& app);
+void add_line_command(CLI::App& app);
 
 } // namespace si::cli

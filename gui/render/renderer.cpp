@@ -42,12 +42,6 @@
 namespace si::render {
 namespace {
 
-const FieldArray* find_field(const std::vector<FieldArray>& fields, const std::string& name) {
-  for (const auto& f : fields)
-    if (f.name == name) return &f;
-  return nullptr;
-}
-
 /// Value range of a field (magnitude for component < 0 and vectors).
 std::pair<double, double> field_range(const FieldArray& f, int component) {
   double lo = INFINITY, hi = -INFINITY;

@@ -16,6 +16,14 @@ struct FieldArray {
   std::vector<double> values; ///< size = components * count, tuple-major
 };
 
+/// The array of that name in `fields`, or nullptr.
+inline const FieldArray* find_field(const std::vector<FieldArray>& fields,
+                                    const std::string& name) {
+  for (const auto& f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
 struct ShellFrame {
   std::vector<double> x, y, z;           ///< current node positions, m
   std::vector<std::array<int, 4>> quads; ///< element connectivity

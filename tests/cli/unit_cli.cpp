@@ -1,8 +1,9 @@
 // The real softimpact executable: info output parses back, bad input gives exit code 2 with one
 // line naming file, line and key, and nothing is written; history gives back the values written
-// per frame; render rejects a bad --range or --deform-scale.
+// per frame; render rejects a bad --range or --deform-scale; line samples the chosen frame.
 #include "../render/synthetic_frames.hpp"
 #include "io/case_file.hpp"
+#include "io/field_line.hpp"
 #include "io/history_io.hpp"
 #include "io/results_writer.hpp"
 
@@ -238,4 +239,51 @@ TEST_F(CliTest, RenderRejectsABadRangeAndDeformScale) {
   EXPECT_EQ(d.rc, 2);
   EXPECT_NE(d.err.find("'--deform-scale'"), std::string::npos) << d.err;
   EXPECT_FALSE(fs::exists(png));
+}
+
+// Plot over line: the CSV holds what io::sample_line gives on the frame that was written (so the
+// command reads the right frame and field), and bad input exits 2 with the reason.
+TEST_F(CliTest, LineWritesTheGridFieldAlongTheLineOfTheChosenFrame) {
+  const fs::path run_dir = dir_ / "run";
+  {
+    si::io::ResultWriter w(run_dir);
+    for (int k = 0; k < 3; ++k) w.write_frame(si::test::synthetic_frame(1e-4 * k));
+  }
+  const si::Frame f = si::test::synthetic_frame(1e-4);
+  const std::array<double, 3> a{0.001, -0.002, -0.04}, b{0.001, -0.002, 0.2};
+  const auto want = si::io::sample_line(*f.grid, a, b, 50, "pressure");
+  const fs::path csv = dir_ / "out" / "p.csv", png = dir_ / "out" / "p.png";
+  const Result r = run(fmt::format("line '{}' --from 0.001,-0.002,-0.04 --to 0.001,-0.002,0.2 "
+                                   "--field pressure --samples 50 --time 1.1e-4 -o '{}' --png '{}'",
+                                   run_dir.string(), csv.string(), png.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const si::History h = si::io::read_history_csv(csv);
+  ASSERT_EQ(h.rows(), 50u);
+  ASSERT_EQ(h.columns().size(), 6u);
+  EXPECT_EQ(h.columns()[4].name, "pressure");
+  int inside = 0, gelatin = 0;
+  for (std::size_t s = 0; s < 50; ++s) {
+    EXPECT_EQ(h.columns()[4].values[s], want.value[s]) << "sample " << s;
+    EXPECT_EQ(h.columns()[5].values[s], want.valid[s]) << "sample " << s;
+    inside += want.valid[s];
+    gelatin += want.value[s] > 0;
+  }
+  EXPECT_GT(inside, 10);
+  EXPECT_GT(gelatin, 10); // the line runs up the gelatin cylinder's axis
+  EXPECT_LT(inside, 50);  // and leaves the grid
+  EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+
+  const std::string base =
+      fmt::format("line '{}' -o '{}' ", run_dir.string(), (dir_ / "bad.csv").string());
+  const Result point = run(base + "--from 0,0 --to 0,0,1 --field pressure");
+  EXPECT_EQ(point.rc, 2);
+  EXPECT_NE(point.err.find("expected X,Y,Z"), std::string::npos) << point.err;
+  const Result field = run(base + "--from 0,0,0 --to 0,0,1 --field presure");
+  EXPECT_EQ(field.rc, 2);
+  EXPECT_EQ(count_lines(field.err), 1) << field.err;
+  EXPECT_NE(field.err.find("density, pressure, velocity"), std::string::npos) << field.err;
+  const Result frame = run(base + "--from 0,0,0 --to 0,0,1 --field pressure --frame 3");
+  EXPECT_EQ(frame.rc, 2);
+  EXPECT_NE(frame.err.find("the run has 3 (0..2)"), std::string::npos) << frame.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.csv"));
 }
