@@ -16,11 +16,7 @@ std::unique_ptr<EulerSolver> make_case(int n) {
   const double h = 0.002, L = n * h;
   g.cells = {n, n, n};
   g.spacing = {h, h, h};
-  MaterialModel gel;
-  gel.name = "gelatin";
-  gel.kind = MaterialKind::polynomial;
-  gel.rho0_kg_m3 = 950;
-  gel.c = hugoniot_polynomial(950, 440, 3.7);
+  const MaterialModel gel = hugoniot_material("gelatin", 950, 440, 3.7);
   std::array<FaceBc, 6> bc{FaceBc::outflow, FaceBc::outflow, FaceBc::outflow,
                            FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
   auto s = std::make_unique<EulerSolver>(g, std::vector<MaterialModel>{gel, void_material()}, bc);

@@ -35,6 +35,15 @@ MaterialModel ideal_gas(const std::string& name, double gamma, double rho0_kg_m3
   return m;
 }
 
+MaterialModel hugoniot_material(const std::string& name, double rho0, double c0, double k) {
+  MaterialModel m;
+  m.name = name;
+  m.kind = MaterialKind::polynomial;
+  m.rho0_kg_m3 = rho0;
+  m.c = hugoniot_polynomial(rho0, c0, k);
+  return m;
+}
+
 std::array<double, 7> hugoniot_polynomial(double rho0, double c0, double k) {
   const double c1 = rho0 * c0 * c0;
   return {0.0, c1, (2.0 * k - 1.0) * c1, (k - 1.0) * (3.0 * k - 1.0) * c1, 0.0, 0.0, 0.0};

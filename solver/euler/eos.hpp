@@ -28,6 +28,10 @@ MaterialModel make_material(const NullMaterial& m);
 /// Ideal gas through the polynomial form: C4 = C5 = gamma - 1, E per unit initial volume, so that
 /// P = (gamma - 1) rho e for any reference density rho0.
 MaterialModel ideal_gas(const std::string& name, double gamma, double rho0_kg_m3);
+/// A null material with the polynomial EOS of the linear Hugoniot Us = c0 + k up (below), no
+/// cutoff: the usual test and benchmark gelatin or water.
+MaterialModel hugoniot_material(const std::string& name, double rho0_kg_m3, double c0_m_s,
+                                double k);
 /// Polynomial EOS reproducing the linear Hugoniot Us = c0 + k up to third order in mu
 /// (C1 = rho0 c0^2, C2 = (2k - 1) C1, C3 = (k - 1)(3k - 1) C1), C0 = C4..C6 = 0.
 std::array<double, 7> hugoniot_polynomial(double rho0_kg_m3, double c0_m_s, double k);

@@ -14,11 +14,7 @@ Rig make_rig(const RigParams& p) {
   g.cells = {2 * nl, 2 * nl, kb + ka};
   g.spacing = {h, h, h};
   g.origin = {-nl * h, -nl * h, -kb * h};
-  euler::MaterialModel gel;
-  gel.name = "gelatin";
-  gel.kind = euler::MaterialKind::polynomial;
-  gel.rho0_kg_m3 = p.rho0;
-  gel.c = euler::hugoniot_polynomial(p.rho0, p.c0, p.s_hugoniot);
+  const euler::MaterialModel gel = euler::hugoniot_material("gelatin", p.rho0, p.c0, p.s_hugoniot);
   std::array<euler::FaceBc, 6> bc;
   bc.fill(euler::FaceBc::outflow);
   s.euler = std::make_unique<euler::EulerSolver>(

@@ -13,12 +13,7 @@ using namespace si::euler;
 
 namespace {
 MaterialModel gel() {
-  MaterialModel m;
-  m.name = "gelatin";
-  m.kind = MaterialKind::polynomial;
-  m.rho0_kg_m3 = 950;
-  m.c = hugoniot_polynomial(950, 1483, 2.0);
-  m.c[0] = 0;
+  MaterialModel m = hugoniot_material("gelatin", 950, 1483, 2.0);
   m.pressure_cutoff_Pa = -1e5; // a little tension, as in the calibrated gelatin
   return m;
 }

@@ -11,14 +11,7 @@
 using namespace si::euler;
 
 namespace {
-MaterialModel gel() {
-  MaterialModel m;
-  m.name = "gelatin";
-  m.kind = MaterialKind::polynomial;
-  m.rho0_kg_m3 = 950;
-  m.c = hugoniot_polynomial(950, 1483, 2.0);
-  return m;
-}
+MaterialModel gel() { return hugoniot_material("gelatin", 950, 1483, 2.0); }
 
 EulerSolver random_box(unsigned seed, SolverOptions opt = {}) {
   si::GridSpec g;

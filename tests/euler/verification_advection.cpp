@@ -13,11 +13,7 @@ TEST(Advection, SphereInterfaceStaysSharp) {
   const double h = 0.002;
   g.cells = {48, 24, 24};
   g.spacing = {h, h, h};
-  MaterialModel gel;
-  gel.name = "gelatin";
-  gel.kind = MaterialKind::polynomial;
-  gel.rho0_kg_m3 = 950;
-  gel.c = hugoniot_polynomial(950, 1483, 2.0);
+  const MaterialModel gel = hugoniot_material("gelatin", 950, 1483, 2.0);
   std::array<FaceBc, 6> bc;
   bc.fill(FaceBc::outflow);
   EulerSolver s(g, {gel, void_material()}, bc);

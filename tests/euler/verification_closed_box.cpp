@@ -9,14 +9,7 @@
 using namespace si::euler;
 
 namespace {
-MaterialModel gelatin() {
-  MaterialModel m;
-  m.name = "gelatin";
-  m.kind = MaterialKind::polynomial;
-  m.rho0_kg_m3 = 950;
-  m.c = hugoniot_polynomial(950, 1483, 2.0);
-  return m;
-}
+MaterialModel gelatin() { return hugoniot_material("gelatin", 950, 1483, 2.0); }
 
 EulerSolver sphere_in_box(int n, std::array<FaceBc, 6> bc, std::array<double, 3> vel) {
   si::GridSpec g;

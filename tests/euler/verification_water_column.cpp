@@ -19,11 +19,7 @@ ColumnResult water_column(double h, double velocity) {
   si::GridSpec g;
   g.cells = {1, 1, static_cast<int>(std::lround(0.2 / h))};
   g.spacing = {h, h, h};
-  MaterialModel water;
-  water.name = "water";
-  water.kind = MaterialKind::polynomial;
-  water.rho0_kg_m3 = rho0;
-  water.c = hugoniot_polynomial(rho0, c0, k);
+  const MaterialModel water = hugoniot_material("water", rho0, c0, k);
   std::array<FaceBc, 6> bc{FaceBc::wall, FaceBc::wall, FaceBc::wall,
                            FaceBc::wall, FaceBc::wall, FaceBc::outflow};
   EulerSolver s(g, {water, void_material()}, bc);
