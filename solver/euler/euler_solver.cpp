@@ -78,9 +78,8 @@ EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materi
   fmass_.assign(nfmax, 0.0);
   const std::size_t npsi = (nx + 2) * (ny + 2) * (nz + 2);
   for (auto& g : psi_) g.assign(npsi, 0.0);
-  plane_sum_.assign(static_cast<std::size_t>(std::max({nx, ny, nz})) + 2, 0.0);
-  plane_sum2_.assign(plane_sum_.size(), 0.0);
-  debris_sum_.assign(plane_sum_.size() * (nm_ + 4), 0.0);
+  // Widest use: refresh()'s debris tallies (mass per material, 3 momentum, energy).
+  plane_sum_.assign((static_cast<std::size_t>(std::max({nx, ny, nz})) + 2) * (nm_ + 4), 0.0);
   totals_.outflow_mass_kg.assign(nm_, 0.0);
   totals_.debris_mass_kg.assign(nm_, 0.0);
   double rho_min = std::numeric_limits<double>::infinity();
@@ -104,7 +103,7 @@ std::size_t EulerSolver::memory_bytes() const {
     add(fe_[m]);
   }
   add(p_), add(ph_), add(q_), add(rho_c_), add(c_c_), add(hg_), add(nmass_), add(dke_);
-  add(fmass_), add(plane_sum_), add(plane_sum2_), add(debris_sum_);
+  add(fmass_), add(plane_sum_);
   for (int d = 0; d < 3; ++d) add(u_[d]), add(unew_[d]), add(f_[d]), add(fhg_[d]), add(dvf_[d]);
   for (const auto& g : psi_) add(g);
   return n;
@@ -181,6 +180,17 @@ void EulerSolver::fail(std::size_t c, int m, const std::string& cause) const {
   if (m >= 0) s << ", material '" << mat_[m].name << "'";
   s << ", t = " << time_ << " s, cycle " << cycle_ << ": " << cause;
   throw SolverError(s.str());
+}
+
+// ------------------------------------------------------------------ deterministic reductions
+double* EulerSolver::plane_sums() {
+  std::fill(plane_sum_.begin(), plane_sum_.end(), 0.0);
+  return plane_sum_.data();
+}
+
+void EulerSolver::add_plane_sums(int planes, int width, double* out) const {
+  for (int k = 0; k < planes; ++k)
+    for (int q = 0; q < width; ++q) out[q] += plane_sum_[static_cast<std::size_t>(k) * width + q];
 }
 
 // ------------------------------------------------------------------------------ refresh parts
@@ -285,7 +295,7 @@ void EulerSolver::cell_pass() {
   std::vector<std::size_t> dt_cell(dt_plane.size(), 0);
   std::vector<long long> err_cell(static_cast<std::size_t>(std::max(k1 - k0, 0)), -1);
   std::vector<int> err_mat(err_cell.size(), -1), err_code(err_cell.size(), 0);
-  std::fill(plane_sum_.begin(), plane_sum_.end(), 0.0);
+  double* hg_plane = plane_sums();
 
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = k0; k < k1; ++k) {
@@ -374,7 +384,7 @@ void EulerSolver::cell_pass() {
             hg[3 * a + d] = kGamma[0][a] * g[0][d] + kGamma[1][a] * g[1][d] +
                             kGamma[2][a] * g[2][d] + kGamma[3][a] * g[3][d];
       }
-    plane_sum_[k - k0] = hg_power;
+    hg_plane[k - k0] = hg_power;
   }
   for (std::size_t kk = 0; kk < err_cell.size(); ++kk)
     if (err_cell[kk] >= 0) {
@@ -384,7 +394,7 @@ void EulerSolver::cell_pass() {
       fail(static_cast<std::size_t>(err_cell[kk]), err_mat[kk], cause);
     }
   hg_power_ = 0;
-  for (int k = k0; k < k1; ++k) hg_power_ += plane_sum_[k - k0];
+  add_plane_sums(k1 - k0, 1, &hg_power_);
   double dtmin = std::numeric_limits<double>::infinity();
   for (std::size_t kk = 0; kk < dt_plane.size(); ++kk)
     if (dt_plane[kk] < dtmin) dtmin = dt_plane[kk], dt_cell_ = dt_cell[kk];
@@ -574,8 +584,7 @@ void EulerSolver::lagrange_step(double dt) {
   const std::size_t fy1 = static_cast<std::size_t>(nx), fz1 = static_cast<std::size_t>(nx) * ny;
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
   const int k0 = lo_[2], k1 = hi_[2];
-  std::fill(plane_sum_.begin(), plane_sum_.end(), 0.0);
-  std::fill(plane_sum2_.begin(), plane_sum2_.end(), 0.0);
+  double* work_plane = plane_sums(); // viscous work, hourglass power
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = k0; k < k1; ++k) {
     double visc = 0, hgw = 0;
@@ -650,13 +659,12 @@ void EulerSolver::lagrange_step(double dt) {
         // The rest of the cell work (mixed-cell closure error) goes by mass, so energy closes.
         for (int m : massive_) ener_[m][c] += (work - wpart) * mass_[m][c] / msum;
       }
-    plane_sum_[k - k0] = visc;
-    plane_sum2_[k - k0] = hgw;
+    work_plane[2 * (k - k0)] = visc, work_plane[2 * (k - k0) + 1] = hgw;
   }
-  for (int k = k0; k < k1; ++k) {
-    totals_.viscous_work_J += plane_sum_[k - k0];
-    totals_.hourglass_work_J += dt * plane_sum2_[k - k0];
-  }
+  double work[2] = {0, 0};
+  add_plane_sums(k1 - k0, 2, work);
+  totals_.viscous_work_J += work[0];
+  totals_.hourglass_work_J += dt * work[1];
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = lo_[2]; k <= hi_[2]; ++k)
     for (int j = lo_[1]; j <= hi_[1]; ++j)
@@ -704,6 +712,14 @@ void EulerSolver::sweep(int d) {
   const int filler = filler_;
   const auto& dv = dvf_[d];
   constexpr int kMaxMat = 16;
+  // Share of a donor's content that leaves through face f (volume flux dvol out of the donor)
+  // when it also drains through its other d face in this sweep: the two shares add up to 1, so
+  // no material volume goes negative.
+  auto drain_share = [&](std::size_t f, double dvol) {
+    const double dv_other = dv[dvol > 0 ? f - fs[d] : f + fs[d]];
+    const double other_out = dvol > 0 ? std::max(-dv_other, 0.0) : std::max(dv_other, 0.0);
+    return std::abs(dvol) / (std::abs(dvol) + other_out);
+  };
 
   // ---- 1. material fluxes through the faces normal to d
 #pragma omp parallel for schedule(static) if (par_)
@@ -728,12 +744,8 @@ void EulerSolver::sweep(int d) {
           const bool outward = (a == 0) ? dvol < 0 : dvol > 0;
           double vc = 0;
           for (int m = 0; m < nm; ++m) vc += vol_[m][ci];
-          // A cell draining through both of its d faces shares its content between them (as
-          // for interior donors below); only outward flow has a donor (and, at a == 0, an
-          // "other" face: inward there it would be a = -1).
-          const double dv_other = outward ? dv[dvol > 0 ? f - fs[d] : f + fs[d]] : 0.0;
-          const double other_out = dvol > 0 ? std::max(-dv_other, 0.0) : std::max(dv_other, 0.0);
-          const double share = adv / (adv + other_out);
+          // Only outward flow has a donor (inward at a == 0 the "other" face would be a = -1).
+          const double share = outward ? drain_share(f, dvol) : 1.0;
           double fmsum = 0;
           for (int m = 0; m < nm; ++m) {
             bool all = false;
@@ -804,12 +816,7 @@ void EulerSolver::sweep(int d) {
         }
         fvm[filler] = std::max(adv - sum, 0.0);
         const double nu = std::min(adv / VD, 1.0);
-        // A donor emptied through both its faces of this sweep shares its material between
-        // them in proportion to the face fluxes, so no material volume goes negative.
-        const std::size_t f_other = dvol > 0 ? f - fs[d] : f + fs[d];
-        const double dv_other = dv[f_other];
-        const double other_out = dvol > 0 ? std::max(-dv_other, 0.0) : std::max(dv_other, 0.0);
-        const double share = adv / (adv + other_out);
+        const double share = drain_share(f, dvol);
         double fmsum = 0;
         for (int m = 0; m < nm; ++m) {
           const double md = mass_[m][D], vd = vol_[m][D];
@@ -1018,6 +1025,7 @@ void EulerSolver::deposit_remap_ke() {
   // The momentum remap loses kinetic energy (it averages velocities); optionally it becomes
   // heat in the cells around each node, shared by each cell's share of the nodal mass.
   const int k0 = lo_[2];
+  double* ke_plane = plane_sums(); // remap KE loss: all nodes, massless nodes
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = k0; k <= hi_[2]; ++k) {
     double total = 0, lost = 0;
@@ -1027,11 +1035,13 @@ void EulerSolver::deposit_remap_ke() {
         total += dke_[nd];
         if (!(nmass_[nd] > tiny_mass_)) lost += dke_[nd];
       }
-    plane_sum_[k - k0] = total, plane_sum2_[k - k0] = lost;
+    ke_plane[2 * (k - k0)] = total, ke_plane[2 * (k - k0) + 1] = lost;
   }
-  for (int k = k0; k <= hi_[2]; ++k) totals_.remap_ke_J += plane_sum_[k - k0];
+  double ke[2] = {0, 0};
+  add_plane_sums(hi_[2] + 1 - k0, 2, ke);
+  totals_.remap_ke_J += ke[0];
   if (!opt_.ke_to_internal) return;
-  for (int k = k0; k <= hi_[2]; ++k) totals_.remap_ke_lost_J += plane_sum2_[k - k0];
+  totals_.remap_ke_lost_J += ke[1];
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = lo_[2]; k < hi_[2]; ++k)
     for (int j = lo_[1]; j < hi_[1]; ++j)
@@ -1091,18 +1101,17 @@ void EulerSolver::relax_mixed_cells() {
 }
 
 void EulerSolver::refresh() {
-  // 1. Debris: a material whose mass is round-off (|m| <= 1e-13 of a full cell's, left when a cell
-  // drained
-  //    through both faces of a sweep) but which still holds volume, energy or a sign-flipped
-  //    mass would get an arbitrary density; it is removed and its mass, energy and momentum are
-  //    booked (Totals::debris_*, discarded_momentum_N_s) so the balances still close.
+  // 1. Debris: a material whose mass is round-off (|m| <= 1e-13 of a full cell's, left when a
+  //    cell drained through both faces of a sweep) but which still holds volume, energy or a
+  //    sign-flipped mass would get an arbitrary density; it is removed and its mass, energy and
+  //    momentum are booked (Totals::debris_*, discarded_momentum_N_s) so the balances close.
   // 2. Volumes close to the cell volume (round-off of the sweeps, clipped negative void).
   const int k0 = lo_[2], nb = nm_ + 4; // per plane: mass per material, 3 momentum, energy
-  std::fill(debris_sum_.begin(), debris_sum_.end(), 0.0);
+  double* debris_plane = plane_sums();
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = k0; k < hi_[2]; ++k) {
-    double* sum = &debris_sum_[static_cast<std::size_t>(k - k0) * nb];
+    double* sum = debris_plane + static_cast<std::size_t>(k - k0) * nb;
     for (int j = lo_[1]; j < hi_[1]; ++j)
       for (int i = lo_[0]; i < hi_[0]; ++i) {
         const std::size_t c = grid_.index(i, j, k);
@@ -1134,12 +1143,11 @@ void EulerSolver::refresh() {
         }
       }
   }
-  for (int k = k0; k < hi_[2]; ++k) {
-    const double* sum = &debris_sum_[static_cast<std::size_t>(k - k0) * nb];
-    for (int m = 0; m < nm_; ++m) totals_.debris_mass_kg[m] += sum[m];
-    for (int d = 0; d < 3; ++d) totals_.discarded_momentum_N_s[d] += sum[nm_ + d];
-    totals_.debris_energy_J += sum[nm_ + 3];
-  }
+  std::vector<double> debris(nb, 0.0);
+  add_plane_sums(hi_[2] - k0, nb, debris.data());
+  for (int m = 0; m < nm_; ++m) totals_.debris_mass_kg[m] += debris[m];
+  for (int d = 0; d < 3; ++d) totals_.discarded_momentum_N_s[d] += debris[nm_ + d];
+  totals_.debris_energy_J += debris[nm_ + 3];
   relax_mixed_cells();
   // Nodal masses from the cells (removes the sweeps' round-off), then the new active box.
   const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];

@@ -143,6 +143,10 @@ private:
   void half_step_pressure();
   void deposit_remap_ke();
   void relax_mixed_cells();
+  /// The per-plane partial-sum buffer, zeroed: with `width` values per plane, each plane's thread
+  /// fills its own row; add_plane_sums adds the rows in plane order (same for any thread count).
+  double* plane_sums();
+  void add_plane_sums(int planes, int width, double* out) const;
   [[noreturn]] void fail(std::size_t cell, int m, const std::string& cause) const;
 
   GridSpec grid_;
@@ -170,8 +174,7 @@ private:
   std::vector<std::vector<double>> fv_, fm_, fe_; ///< per material, current sweep
   std::vector<double> fmass_;                     ///< total mass flux, current sweep
   std::array<std::vector<double>, 5> psi_;        ///< node-CV faces: mass, 3 momentum, KE fluxes
-  std::vector<double> plane_sum_, plane_sum2_;    ///< per-k partial sums (deterministic)
-  std::vector<double> debris_sum_;                ///< per-k debris tallies (refresh)
+  std::vector<double> plane_sum_; ///< per-k partial sums, plane_sums() (deterministic)
 
   std::array<int, 3> lo_{0, 0, 0}, hi_{0, 0, 0};
   double time_ = 0, dt_next_ = 0, dt_last_ = 0, dt_initial_ = 0;
