@@ -1,5 +1,6 @@
 #include "studio/synthetic_run.hpp"
 
+#include "driver/progress.hpp"
 #include "io/case_file.hpp"
 #include "io/history_io.hpp"
 #include "io/results_writer.hpp"
@@ -85,7 +86,9 @@ void synthetic_run(const si::Case& c, const std::filesystem::path& out_dir,
   const int n = std::clamp(c.target.elements_per_side, 2, options.max_elements_per_side);
   const double end = c.run.end_time_s, interval = c.run.output_interval_s;
   const double dt = interval / options.cycles_per_output;
-  const auto wall0 = std::chrono::steady_clock::now();
+  // Every cycle reports (period 0): the synthetic cycles are slow on purpose.
+  si::driver::ProgressThrottle progress(std::chrono::steady_clock::now(),
+                                        std::chrono::milliseconds(0));
 
   si::History history;
   using Column = std::pair<const char*, const char*>;
@@ -140,16 +143,7 @@ void synthetic_run(const si::Case& c, const std::filesystem::path& out_dir,
     t = std::min(end, t + dt);
     ++cycle;
     record();
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    si::Progress p;
-    p.time_s = t;
-    p.end_time_s = end;
-    p.cycle = cycle;
-    p.dt_s = dt;
-    p.cycles_per_s = wall > 0 ? cycle / wall : 0;
-    p.eta_s = t > 0 ? wall * (end - t) / t : 0;
-    observer.on_progress(p);
+    progress.maybe_report(observer, t, end, cycle, dt);
     if (!warned && t >= 0.5 * end) {
       observer.on_log(si::LogLevel::warning, "synthetic warning: first eroded elements");
       warned = true;
