@@ -65,11 +65,15 @@ void print_coupled_summary(const driver::RunResult& r, const std::filesystem::pa
   fmt::print("{} at t = {:.4f} ms after {} cycles in {:.1f} s\n",
              r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"),
              r.end_time_s * 1e3, r.cycles, r.wall_s);
-  fmt::print("  penetrated: {} ({} eroded elements, {:.1f} % of the gelatin beyond the back face; "
+  fmt::print("  penetrated: {} ({} eroded elements, {:.1f} % of the gelatin gone through; "
              "criterion: a hole and > {:.0f} %)\n",
              flag(s, "penetrated") ? "yes" : "no", num<double>(s, "eroded_elements"),
-             100 * num<double>(s, "penetration.mass_beyond_fraction"),
+             100 * num<double>(s, "penetration.mass_through_fraction"),
              100 * num<double>(s, "penetration.mass_fraction_threshold"));
+  fmt::print("  gelatin beyond the back face at the end {:.1f} %; leaked behind intact shells "
+             "(more than two cells) at most {:.2f} %\n",
+             100 * num<double>(s, "penetration.mass_beyond_fraction"),
+             100 * num<double>(s, "penetration.leaked_fraction_max"));
   fmt::print("  contact force: peak {:.1f} kN, mean {:.1f} kN; impulse {:.2f} N s = {:.3f} m V0\n",
              num<double>(s, "force.peak_N") / 1e3, num<double>(s, "force.mean_N") / 1e3,
              num<double>(s, "impulse.N_s"), num<double>(s, "impulse.ratio_to_mV0"));

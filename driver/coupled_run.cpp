@@ -109,7 +109,8 @@ void precut_hole(shell::ShellSolver& s, const std::array<double, 2>& aim, double
 
 struct Cols {
   std::size_t t, cyc, dt, f, fz, imp, eke, eie, ehg, ebnd, ske, sie, shg, ser, sspr, ecpl, etot,
-      eerr, ero, mbeyond, fbeyond, act, pen, rnear, rfar, rmid, redge, ptoward, vres, fthrough;
+      eerr, ero, mbeyond, fbeyond, act, pen, rnear, rfar, rmid, redge, ptoward, vres, fthrough,
+      fleak;
 };
 
 struct CoupledRunner {
@@ -126,6 +127,7 @@ struct CoupledRunner {
   int probe_near = -1, probe_far = -1, probe_mid = -1;
   double mass0 = 0, e0 = 0, impulse = 0, peak_force = 0, t_first = -1, t_last = -1;
   double mass_beyond = 0;
+  double leak_max = 0; ///< largest leaked fraction over the run (GelatinState::leaked_kg)
   /// Gelatin gone through: beyond the back face and moving away from the target (-u_z > 0), plus
   /// the part of the outflow that left through the bottom face. Gelatin beyond that moves back
   /// up (leaked through an intact shell and carried by its rebound) does not count.
@@ -236,17 +238,19 @@ struct CoupledRunner {
     col.ptoward = h.add_column("gelatin_momentum_toward_target", "N s");
     col.vres = h.add_column("residual_velocity", "m/s");
     col.fthrough = h.add_column("mass_through_fraction", "1");
+    col.fleak = h.add_column("mass_leaked_fraction", "1");
   }
 
   /// Height of the back-face reference per grid column: the z of the element whose centroid is
   /// nearest in x, y among those whose x-y box holds the column centre (eroded ones included, so
   /// a hole still has a face); NaN where no element covers the column.
-  std::vector<double> column_surface() const {
+  std::vector<double> column_surface(std::vector<std::uint8_t>* intact = nullptr) const {
     const int nx = grid.cells[0], ny = grid.cells[1];
     const double h = grid.spacing[0];
     std::vector<double> zs(static_cast<std::size_t>(nx) * ny,
                            std::numeric_limits<double>::quiet_NaN());
     std::vector<double> best(zs.size(), std::numeric_limits<double>::infinity());
+    if (intact) intact->assign(zs.size(), 0);
     const auto& s = *shell;
     for (std::size_t e = 0; e < s.num_elements(); ++e) {
       const auto& q = s.quads_[e];
@@ -267,7 +271,9 @@ struct CoupledRunner {
           const double px = grid.origin[0] + (i + 0.5) * h, py = grid.origin[1] + (j + 0.5) * h;
           const double d2 = (px - cx) * (px - cx) + (py - cy) * (py - cy);
           const std::size_t col_ix = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
-          if (d2 < best[col_ix]) best[col_ix] = d2, zs[col_ix] = cz;
+          if (!(d2 < best[col_ix])) continue;
+          best[col_ix] = d2, zs[col_ix] = cz;
+          if (intact) (*intact)[col_ix] = s.eroded_[e] ? 0 : 1;
         }
     }
     return zs;
@@ -286,14 +292,20 @@ struct CoupledRunner {
   /// back face (column_surface() - t/2 - h); columns no element covers do not count. Returns
   /// the mass beyond, its momentum along -z, and the momentum still moving toward the target
   /// (cells not beyond: sum of m max(0, -u_z)), for the end rule.
+  /// Leaked: more than two cells below the back face of an intact element. The gelatin a shell
+  /// carries while it crosses cells sits in the cell it has just left (a volume fraction has no
+  /// position inside its cell), up to two cells behind it and moving with it (docs/coupling.md,
+  /// "Leakage"); that is not a leak.
   struct GelatinState {
     double beyond_kg = 0, beyond_p = 0, toward_p = 0;
     double through_kg = 0, through_p = 0; ///< the part beyond that moves away (-u_z > 0)
+    double leaked_kg = 0;
   };
   GelatinState gelatin_state() const {
     const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
     const double h = grid.spacing[0];
-    const std::vector<double> zs = column_surface();
+    std::vector<std::uint8_t> intact;
+    const std::vector<double> zs = column_surface(&intact);
     const double off = 0.5 * cs.target.thickness_m + h;
     const auto m = euler->mass(0);
     GelatinState g;
@@ -306,6 +318,8 @@ struct CoupledRunner {
           const double z = zs[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j];
           const double p = -mc * cell_uz(i, j, k); // toward the target (-z) positive
           if (std::isfinite(z) && zc < z - off) g.beyond_kg += mc, g.beyond_p += p;
+          const std::size_t col_ix = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+          if (std::isfinite(z) && zc < z - off - h && intact[col_ix]) g.leaked_kg += mc;
           if (std::isfinite(z) && zc < z - off && p > 0)
             g.through_kg += mc, g.through_p += p;
           else if (p > 0)
@@ -407,7 +421,9 @@ struct CoupledRunner {
                  redge,
                  p_toward,
                  residual_velocity(),
-                 mass_through / mass0});
+                 mass_through / mass0,
+                 g.leaked_kg / mass0});
+    leak_max = std::max(leak_max, g.leaked_kg / mass0);
   }
 
   long long cycle() const { return stepper->cycle(); }
@@ -494,6 +510,7 @@ struct CoupledRunner {
     S.set("penetration.mass_fraction_threshold", kPenetrationMassFraction);
     S.set("penetration.outflow_beyond_kg", out_beyond);
     S.set("penetration.residual_velocity_m_s", residual_velocity());
+    S.set("penetration.leaked_fraction_max", leak_max);
     S.set("hole.area_m2", holes.area_m2);
     S.set("hole.largest_area_m2", holes.largest_m2);
     S.set("hole.largest_elements", holes.largest_elements);

@@ -139,19 +139,23 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     const int ci = static_cast<int>(std::floor(gx)), cj = static_cast<int>(std::floor(gy)),
               ck = static_cast<int>(std::floor(gz));
     if (ci < 0 || cj < 0 || ck < 0 || ci >= nx || cj >= ny || ck >= nz) {
-      pd_[p] = 0, pside_[p] = 0;
+      pd_[p] = 0;
       continue;
     }
     // Gelatin on either face: the cells half a cell away along +-n.
     const double hh = 0.5 * h_;
     const double vfp = cell_vf(xp[0] + hh * nn[0], xp[1] + hh * nn[1], xp[2] + hh * nn[2]);
     const double vfm = cell_vf(xp[0] - hh * nn[0], xp[1] - hh * nn[1], xp[2] - hh * nn[2]);
-    if (std::max(vfp, vfm) < thr) {
-      pd_[p] = 0, pside_[p] = 0;
-      continue;
+    // A contact opens where gelatin fills the cell on the wet side; once open it holds, however
+    // thin the film gets, until the gelatin separates (d <= 0). The wet side is fixed by the
+    // first contact and kept: a film thinned below the threshold and swept by the rebounding
+    // shell would otherwise pass through and be held on the wrong side.
+    if (pside_[p] == 0) {
+      if (std::max(vfp, vfm) < thr) continue;
+      pside_[p] = vfp >= vfm ? 1 : -1;
     }
-    if (pside_[p] == 0) pside_[p] = vfp >= vfm ? 1 : -1;
     const double s = pside_[p];
+    if (pd_[p] == 0 && (s > 0 ? vfp : vfm) < thr) continue;
     const double m[3] = {s * nn[0], s * nn[1], s * nn[2]}; // towards the fluid
 
     const double fx = gx - ci, fy = gy - cj, fz = gz - ck;
@@ -166,16 +170,16 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
       M += wm;
       uf[0] += wm * ux[nodes[c]], uf[1] += wm * uy[nodes[c]], uf[2] += wm * uz[nodes[c]];
     }
-    if (!(M > 0)) {
-      pd_[p] = 0, pside_[p] = 0;
+    if (!(M > 0)) { // no gelatin left at the point
+      pd_[p] = 0;
       continue;
     }
     for (double& c : uf) c /= M;
     // Approach rate: fluid velocity relative to the shell, into the shell (against m).
     const double rate = -((uf[0] - vp[0]) * m[0] + (uf[1] - vp[1]) * m[1] + (uf[2] - vp[2]) * m[2]);
     pd_[p] += rate * dt;
-    if (pd_[p] <= 0) { // separated: forget the side so it is found again on the next contact
-      pd_[p] = 0, pside_[p] = 0;
+    if (pd_[p] <= 0) { // separated
+      pd_[p] = 0;
       continue;
     }
     ++active_;

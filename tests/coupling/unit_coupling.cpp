@@ -103,3 +103,63 @@ TEST(Coupling, RejectsBadOptions) {
 
 } // namespace
 } // namespace si::coupling::test
+
+namespace si::coupling::test {
+namespace {
+
+/// Gelatin in cells whose centre lies more than t/2 + 2h behind the deformed plate (the plate's z
+/// at the cell's column from the nearest node of the structured mesh): the driver's leak measure.
+double mass_behind_plate(const Rig& s, const RigParams& p) {
+  const GridSpec& g = s.euler->grid();
+  const double h = g.spacing[0], w = p.half_width_m;
+  const int n = p.plate_elements;
+  const auto m = s.euler->mass(0);
+  double behind = 0;
+  for (int j = 0; j < g.cells[1]; ++j)
+    for (int i = 0; i < g.cells[0]; ++i) {
+      const double x = g.origin[0] + (i + 0.5) * h, y = g.origin[1] + (j + 0.5) * h;
+      const long a = std::lround((x + w) / (2 * w) * n), b = std::lround((y + w) / (2 * w) * n);
+      const double zs = s.shell->nz_[static_cast<std::size_t>(a + (n + 1) * b)];
+      for (int k = 0; k < g.cells[2]; ++k) {
+        const double zc = g.origin[2] + (k + 0.5) * h;
+        if (zc < zs - 0.5 * p.plate_thickness_m - 2 * h) behind += m[g.index(i, j, k)];
+      }
+    }
+  return behind;
+}
+
+// A 1 mm plate (70 GPa, 7800 kg/m^3) deflects 11 mm under the gelatin, springs back 10 mm past its
+// plane and swings on while the pancake spreads over it as a film thinner than a cell. Before the
+// wet side was kept and open contacts held, the film passed through on the upswing: 19.5 % of the
+// mass ended more than two cells behind the plate (now 0.47 %).
+TEST(Coupling, ThinFilmOnAReboundingPlateStaysOnItsSide) {
+  RigParams p;
+  p.cell_m = 0.01;
+  p.half_width_m = 0.08;
+  p.below_m = 0.04;
+  p.above_m = 0.03;
+  p.plate_elements = 16;
+  p.plate_thickness_m = 0.001;
+  p.plate_density = 7800, p.plate_E = 7.0e10; // heavy and soft: a large, slow swing
+  p.radius_m = 0.03, p.length_m = 0.06, p.standoff_m = 0.002;
+  p.velocity_m_s = 140;
+  Rig s = make_rig(p);
+  const std::size_t centre =
+      static_cast<std::size_t>(p.plate_elements / 2) * (p.plate_elements + 2);
+  double leak_max = 0, zmin = 0, zmax_after = -1;
+  while (s.stepper->time() < 2.0e-3) {
+    s.stepper->step();
+    const double zc = s.shell->nz_[centre];
+    zmin = std::min(zmin, zc);
+    if (zmin < -0.005) zmax_after = std::max(zmax_after, zc);
+    leak_max = std::max(leak_max, mass_behind_plate(s, p));
+  }
+  // The set-up does what it is meant to: the plate deflects and swings back past its plane.
+  EXPECT_LT(zmin, -0.008);
+  EXPECT_GT(zmax_after, 0.008);
+  EXPECT_LT(leak_max, 0.01 * s.projectile_mass);
+  RecordProperty("leak_max_fraction", std::to_string(leak_max / s.projectile_mass));
+}
+
+} // namespace
+} // namespace si::coupling::test
