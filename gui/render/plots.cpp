@@ -170,4 +170,29 @@ run_plots(const History& h, const io::RunInfo& info, const std::filesystem::path
   return out;
 }
 
+std::vector<std::pair<std::string, PlotSpec>>
+compare_plots(const std::vector<LabelledHistory>& runs) {
+  PlotSpec force{"contact force", "time (ms)", "force (kN)", {}};
+  PlotSpec reactions{"boundary reactions", "time (ms)", "reaction (kN)", {}};
+  for (const auto& [label, h] : runs) {
+    const HistoryColumn* time = h.find("time");
+    if (!time) continue;
+    const HistoryColumn* f = h.find("contact_force");
+    if (!f) f = h.find("wall_force");
+    if (f) {
+      force.series.push_back(column_series(h, *time, *f, 1e3, 1e-3, force.series.size()));
+      force.series.back().label = label;
+    }
+    for (const auto& c : h.columns()) {
+      if (!c.name.starts_with("reaction_") || c.name == "reaction_edge_all") continue;
+      reactions.series.push_back(column_series(h, *time, c, 1e3, 1e-3, reactions.series.size()));
+      reactions.series.back().label = label + ": " + c.name.substr(9);
+    }
+  }
+  std::vector<std::pair<std::string, PlotSpec>> out;
+  if (!force.series.empty()) out.emplace_back("compare_force", std::move(force));
+  if (!reactions.series.empty()) out.emplace_back("compare_reactions", std::move(reactions));
+  return out;
+}
+
 } // namespace si::render

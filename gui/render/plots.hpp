@@ -40,4 +40,17 @@ run_plots(const History& h, const io::RunInfo& info,
           const std::filesystem::path& reference_csv = std::filesystem::path(SI_RESOURCE_DIR) /
                                                        "reference" / "wilbeck-theory.csv");
 
+/// One run for compare_plots: its label (`softimpact plot` uses the folder name) and histories.
+struct LabelledHistory {
+  std::string label;
+  History history;
+};
+
+/// Several runs on common axes (the paper's Figs. 11 and 12 put the plate and the half-ring
+/// side by side): "compare_force" (each run's contact_force or wall_force vs time) and
+/// "compare_reactions" (each run's reaction_* columns but reaction_edge_all, the sum). A plot
+/// that no run has columns for is left out.
+std::vector<std::pair<std::string, PlotSpec>>
+compare_plots(const std::vector<LabelledHistory>& runs);
+
 } // namespace si::render

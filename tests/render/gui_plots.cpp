@@ -103,3 +103,40 @@ TEST_F(Plots, RunPlotSetWithWilbeckReference) {
   info.velocity_m_s = 123.0;
   EXPECT_EQ(run_plots(synthetic_history(), info).back().second.series.size(), 1u);
 }
+
+// Figs. 11 and 12 of the paper: two targets' forces and reactions on common axes, one series a run
+// (labelled by the run), the reactions without their sum, every curve drawn in its own colour.
+TEST_F(Plots, CompareRunsOnCommonAxes) {
+  History plate, ring;
+  plate.add_column("time", "s");
+  plate.add_column("contact_force", "N");
+  plate.add_column("reaction_probe_near", "N");
+  plate.add_column("reaction_edge_all", "N");
+  ring.add_column("time", "s");
+  ring.add_column("contact_force", "N");
+  ring.add_column("reaction_probe_near", "N");
+  ring.add_column("reaction_probe_far", "N");
+  for (int i = 0; i <= 100; ++i) {
+    const double t = 2e-3 * i / 100.0;
+    plate.append({t, 4.6e4 * std::sin(1.5e3 * t), 7e3 * t / 2e-3, 1e5});
+    ring.append({t, 2.2e4 * std::sin(1.5e3 * t), 4e3 * t / 2e-3, 200.0});
+  }
+  const auto plots = compare_plots({{"plate_150", plate}, {"ring_122", ring}});
+  ASSERT_EQ(plots.size(), 2u);
+  EXPECT_EQ(plots[0].first, "compare_force");
+  const PlotSpec& f = plots[0].second;
+  ASSERT_EQ(f.series.size(), 2u);
+  EXPECT_EQ(f.series[0].label, "plate_150");
+  EXPECT_EQ(f.series[1].label, "ring_122");
+  EXPECT_NEAR(f.series[1].y[25], 22.0 * std::sin(1.5e3 * 5e-4), 1e-12); // kN
+  const PlotSpec& r = plots[1].second;
+  ASSERT_EQ(r.series.size(), 3u); // plate near, ring near, ring far; no edge_all
+  EXPECT_EQ(r.series[0].label, "plate_150: probe_near");
+  EXPECT_EQ(r.series[2].label, "ring_122: probe_far");
+  EXPECT_NE(r.series[0].colour, r.series[1].colour);
+  for (const auto& [stem, spec] : plots) {
+    const Image im = render_plot(spec, 900, 600);
+    for (const auto& s : spec.series) EXPECT_GT(count_near(im, s.colour, 30), 100) << s.label;
+  }
+  EXPECT_TRUE(compare_plots({{"empty", History{}}}).empty());
+}
