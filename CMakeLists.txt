@@ -34,8 +34,13 @@ if(SI_BUILD_GUI)
   include(qt6)
 endif()
 
-# Where the shipped cases, materials and reference data live (tests and the CLI find them here).
+# The shipped cases, materials and reference data. Programs find them at run time
+# (si::io::data_dir(): $SI_DATA_DIR, else share/softimpact next to or above the executable), so
+# the build folder gets share/softimpact as a link to resources/ and an install copies them.
 set(SI_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share)
+file(CREATE_LINK ${SI_RESOURCE_DIR} ${PROJECT_BINARY_DIR}/share/softimpact SYMBOLIC)
+install(DIRECTORY resources/ DESTINATION share/softimpact)
 
 add_subdirectory(solver)
 add_subdirectory(meshing)

@@ -3,3 +3,4 @@ file(GLOB SI_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(softimpact ${SI_CLI_SOURCES})
 target_link_libraries(softimpact PRIVATE si::driver si::render CLI11::CLI11 fmt::fmt
                                          si::warnings)
+install(TARGETS softimpact RUNTIME DESTINATION bin)

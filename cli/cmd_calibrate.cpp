@@ -7,6 +7,7 @@
 #include "driver/run_case.hpp"
 #include "euler/eos.hpp"
 #include "io/case_file.hpp"
+#include "io/data_dir.hpp"
 #include "io/file_util.hpp"
 #include "io/material_file.hpp"
 
@@ -72,14 +73,17 @@ struct Eval {
 void add_calibrate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "calibrate", "fit the gelatin EOS (C1..C3) to Wilbeck's peak and plateau pressures");
-  static std::string base_case = std::string(SI_RESOURCE_DIR) + "/cases/wilbeck_117.toml";
-  static std::string out_file = std::string(SI_RESOURCE_DIR) + "/materials/gelatin_wilbeck.toml";
+  // Defaults resolved when the command runs: the data folder is looked up only then.
+  static std::string base_case, out_file;
   static std::string targets_csv, report_dir;
   static double cell = 0, porosity = 0.10, plateau = 1.0, end_tn = 0.8;
   static int max_evals = 24, threads = 0;
   static bool free_c = false;
-  cmd->add_option("--case", base_case, "case giving mesh and projectile (velocity is varied)");
-  cmd->add_option("-o,--output", out_file, "material file to write");
+  cmd->add_option("--case", base_case,
+                  "case giving mesh and projectile (velocity is varied; default the shipped "
+                  "cases/wilbeck_117.toml)");
+  cmd->add_option("-o,--output", out_file,
+                  "material file to write (default the shipped materials/gelatin_wilbeck.toml)");
   cmd->add_option("--targets", targets_csv, "wilbeck-theory.csv style targets (default: built in)");
   cmd->add_option("--porosity", porosity, "targets column (0 or 0.10)");
   cmd->add_option("--plateau", plateau, "plateau P_N target (theory: about 1)");
@@ -93,14 +97,16 @@ void add_calibrate_command(CLI::App& app) {
                 "Hugoniot, C1 = rho0 c0^2, C2 = (2k-1) C1, C3 = (k-1)(3k-1) C1)");
   cmd->callback([] {
     if (threads > 0) omp_set_num_threads(threads);
+    if (base_case.empty()) base_case = (io::data_dir() / "cases" / "wilbeck_117.toml").string();
+    if (out_file.empty())
+      out_file = (io::data_dir() / "materials" / "gelatin_wilbeck.toml").string();
     Case base = io::load_case(base_case);
     if (cell > 0) base.euler.cell_size_m = cell;
     const auto targets =
         targets_csv.empty() && porosity == 0.10 && plateau == 1.0
             ? default_targets()
-            : read_targets(targets_csv.empty()
-                               ? fs::path("/work/shared/reference/wilbeck-theory.csv")
-                               : fs::path(targets_csv),
+            : read_targets(targets_csv.empty() ? io::data_dir() / "reference" / "wilbeck-theory.csv"
+                                               : fs::path(targets_csv),
                            porosity, plateau);
     const double rho0 = base.projectile.density_kg_m3;
     // Parameters: (c0, k) or (C1, C2, C3) in GPa.

@@ -4,7 +4,6 @@ add_library(si::solver ALIAS si_solver)
 target_include_directories(si_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                             $<INSTALL_INTERFACE:include/softimpact>)
 target_link_libraries(si_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE $<BUILD_INTERFACE:si::warnings>)
-target_compile_definitions(si_solver PUBLIC SI_RESOURCE_DIR="${SI_RESOURCE_DIR}")
 
 # Each module folder adds its own sources (target_sources), so modules never edit this file.
 add_subdirectory(core)

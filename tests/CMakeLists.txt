@@ -11,8 +11,10 @@ function(si_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
                                         fmt::fmt si::warnings)
+  # SI_RESOURCE_DIR: tests read the source tree's resources/ directly (programs use data_dir()).
   target_compile_definitions(${name} PRIVATE SI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             SI_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                                             SI_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                             SI_RESOURCE_DIR="${SI_RESOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
                        DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -2,6 +2,7 @@
 // Off-screen XY plots of a run's histories with VTK's charts (vtkChartXY in a vtkContextView), and
 // the standard set `softimpact plot` writes. Column conventions: docs/results.md.
 #include "core/history.hpp"
+#include "io/data_dir.hpp"
 #include "io/results_reader.hpp"
 #include "render/renderer.hpp"
 
@@ -37,8 +38,8 @@ std::array<double, 3> series_colour(std::size_t i);
 /// whose columns are absent is left out.
 std::vector<std::pair<std::string, PlotSpec>>
 run_plots(const History& h, const io::RunInfo& info,
-          const std::filesystem::path& reference_csv = std::filesystem::path(SI_RESOURCE_DIR) /
-                                                       "reference" / "wilbeck-theory.csv");
+          const std::filesystem::path& reference_csv = io::data_dir() / "reference" /
+                                                       "wilbeck-theory.csv");
 
 /// One run for compare_plots: its label (`softimpact plot` uses the folder name) and histories.
 struct LabelledHistory {

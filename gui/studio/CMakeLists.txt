@@ -10,3 +10,4 @@ target_link_libraries(si_studio PUBLIC si::render si::driver Qt6::Widgets Qt6::O
                                        Qt6::Charts Qt6::Concurrent PRIVATE fmt::fmt si::warnings)
 add_executable(softimpact-studio main.cpp)
 target_link_libraries(softimpact-studio PRIVATE si_studio si::warnings)
+install(TARGETS softimpact-studio RUNTIME DESTINATION bin)

@@ -1,5 +1,6 @@
 #include "io/case_file.hpp"
 
+#include "io/data_dir.hpp"
 #include "io/material_file.hpp"
 #include "io/toml_material.hpp"
 #include "io/toml_reader.hpp"
@@ -47,7 +48,7 @@ std::filesystem::path material_path(const std::string& material,
                                     const std::filesystem::path& base_dir) {
   const std::filesystem::path p(material);
   if (material.find('/') == std::string::npos && p.extension() != ".toml")
-    return std::filesystem::path(SI_RESOURCE_DIR) / "materials" / (material + ".toml");
+    return data_dir() / "materials" / (material + ".toml");
   if (p.is_absolute()) return p.lexically_normal();
   return std::filesystem::absolute(base_dir / p).lexically_normal();
 }
@@ -59,8 +60,13 @@ constexpr double kMaxVelocity_m_s = 1000.0;
 std::string shipped_materials() {
   std::vector<std::string> names;
   std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(
-           std::filesystem::path(SI_RESOURCE_DIR) / "materials", ec))
+  std::filesystem::path dir;
+  try {
+    dir = data_dir() / "materials";
+  } catch (const std::exception&) {
+    return "none (the data folder was not found; set SI_DATA_DIR)";
+  }
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
     if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names.empty() ? std::string("none") : detail::join_alternatives(names, ", ");
@@ -345,7 +351,7 @@ Case load_case(const std::filesystem::path& file) {
 }
 
 Case default_case() {
-  Case c = parse_case("", "case.toml", std::filesystem::path(SI_RESOURCE_DIR) / "cases");
+  Case c = parse_case("", "case.toml", data_dir() / "cases");
   c.source_file.clear(); // built in code, not read from a file
   return c;
 }

@@ -31,7 +31,7 @@ std::string case_to_toml(const Case& c);
 Case default_case();
 
 /// The material file a `material` value names: a bare name (no '/' and no ".toml") is
-/// SI_RESOURCE_DIR/materials/<name>.toml, anything else a path relative to `base_dir`.
+/// data_dir()/materials/<name>.toml, anything else a path relative to `base_dir`.
 std::filesystem::path material_path(const std::string& material,
                                     const std::filesystem::path& base_dir);
 
