@@ -1,5 +1,9 @@
-// Coarse coupled plate runs (plate_154_coarse.toml at 100 and 200 m/s): completes, writes the
-// run folder, conserves energy to a few per cent, and prints the observables for the report.
+// Coarse coupled plate runs (plate_154_coarse.toml at 100 and 200 m/s, 1.4 ms): energy balance to
+// 1e-3, and the physics of the two sides of the threshold. At 100 m/s the plate holds (no
+// erosion, no hole) and takes most of the projectile's momentum (measured 0.86 m V0); at 200 m/s
+// it is perforated (measured 12 eroded elements of 30 mm: at least the 2 x 2 the 70 mm projectile
+// needs, at most 40) and takes little of it (measured 0.20 m V0) because the gelatin goes through.
+// Prints the observables for the report.
 // Set SI_COUPLED_VELOCITIES="100,154,200" to choose velocities; SI_COUPLED_ELEMENTS (per side),
 // SI_COUPLED_CELL_M (Euler cell) and SI_COUPLED_DT_SAFETY override the case (resolution study),
 // SI_COUPLED_VF_THRESHOLD the coupling's volume-fraction threshold, SI_COUPLED_CASE replaces the
@@ -81,7 +85,24 @@ TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
                 num(S, "cycles"), r.wall_s);
     EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
     EXPECT_TRUE(std::filesystem::exists(dir / "histories.csv"));
-    EXPECT_LT(std::abs(num(S, "energy.error_rel")), 0.05);
+    EXPECT_LT(std::abs(num(S, "energy.error_rel")), 1e-3);
+    if (std::getenv("SI_COUPLED_VELOCITIES") || std::getenv("SI_COUPLED_ELEMENTS") ||
+        std::getenv("SI_COUPLED_CELL_M") || std::getenv("SI_COUPLED_CASE"))
+      continue; // a study: the bands below hold for the shipped coarse case only
+    const double ratio = num(S, "impulse.ratio_to_mV0");
+    if (v == 100) {
+      EXPECT_EQ(num(S, "penetrated"), 0);
+      EXPECT_EQ(num(S, "eroded_elements"), 0);
+      EXPECT_LT(num(S, "penetration.mass_through_fraction"), 1e-3);
+      EXPECT_GT(ratio, 0.75);
+      EXPECT_LT(ratio, 1.05);
+    } else if (v == 200) {
+      EXPECT_EQ(num(S, "penetrated"), 1);
+      EXPECT_GE(num(S, "eroded_elements"), 4);
+      EXPECT_LE(num(S, "eroded_elements"), 40);
+      EXPECT_GT(num(S, "penetration.mass_through_fraction"), 0.5);
+      EXPECT_LT(ratio, 0.5);
+    }
   }
 }
 

@@ -11,7 +11,9 @@
 using namespace si::euler;
 
 namespace {
-MaterialModel gel() { return hugoniot_material("gelatin", 950, 1483, 2.0); }
+MaterialModel gel() {
+  return hugoniot_material("gelatin", 950, 1483, 2.0);
+}
 
 EulerSolver random_box(unsigned seed, SolverOptions opt = {}) {
   si::GridSpec g;
@@ -64,18 +66,61 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(diff, 0u);
 }
 
-TEST(Solver, RemapConservesMassAndMomentumOnRandomState) {
+/// One real cycle (Lagrange step, remap unless `skip_remap`, refresh) of the random box: the mass
+/// and momentum balances (what left through outflow faces or went into walls counted) and how
+/// far the centre of mass moved against p_z / M dt.
+struct CycleCheck {
+  double mass_err = 0, momentum_err = 0, com_shift = 0, com_expected = 0;
+};
+
+CycleCheck one_cycle(bool skip_remap) {
   EulerSolver s = random_box(11);
+  const si::GridSpec& g = s.grid();
+  auto com_z = [&] {
+    double m = 0, mz = 0;
+    for (int k = 0; k < g.cells[2]; ++k)
+      for (int j = 0; j < g.cells[1]; ++j)
+        for (int i = 0; i < g.cells[0]; ++i) {
+          const double mc = s.mass(0)[g.index(i, j, k)];
+          m += mc, mz += mc * (g.origin[2] + (k + 0.5) * g.spacing[2]);
+        }
+    return mz / m;
+  };
   const double m0 = s.total_mass(0);
   const auto p0 = s.momentum();
+  const double z0 = com_z();
   const double dt = s.next_dt();
-  // Remap alone (no Lagrange forces): the state moves through the fixed grid.
-  s.cell_pass();
-  s.lagrange_step(0.0); // zero step: no volume change
-  s.remap(dt);
-  EXPECT_NEAR(s.total_mass(0), m0, 1e-13 * m0);
+  s.lagrange_step(dt);
+  if (!skip_remap) s.remap(dt);
+  s.refresh();
+  CycleCheck c;
+  const auto& T = s.totals();
+  c.mass_err = std::abs(s.total_mass(0) + T.outflow_mass_kg[0] - m0) / m0;
   const auto p1 = s.momentum();
-  for (int d = 0; d < 3; ++d) EXPECT_NEAR(p1[d], p0[d], 1e-12 * std::abs(m0 * 80));
+  for (int d = 0; d < 3; ++d)
+    c.momentum_err = std::max(c.momentum_err, std::abs(p1[d] + T.outflow_momentum_N_s[d] +
+                                                       T.wall_impulse_N_s[d] - p0[d]) /
+                                                  std::abs(m0 * 80));
+  c.com_shift = com_z() - z0;
+  c.com_expected = p0[2] / m0 * dt;
+  return c;
+}
+
+// A real step (the Lagrange step moves the faces, the remap carries mass and momentum through
+// the fixed grid): mass and momentum balance to round-off, and the centre of mass moves as
+// p_z / M dt says (within 10 %: face and node velocities differ). The same checks on a cycle
+// whose remap is skipped (a broken remap) must fail: the centre of mass does not move.
+TEST(Solver, RemapConservesMassAndMomentumOnRandomState) {
+  const CycleCheck c = one_cycle(false);
+  EXPECT_LT(c.mass_err, 1e-13);
+  EXPECT_LT(c.momentum_err, 1e-12);
+  ASSERT_LT(c.com_expected, -1e-6); // the box moves down by more than a micrometre a step
+  EXPECT_NEAR(c.com_shift / c.com_expected, 1.0, 0.1);
+  RecordProperty("com_ratio", std::to_string(c.com_shift / c.com_expected));
+  RecordProperty("momentum_err", std::to_string(c.momentum_err));
+  const CycleCheck broken = one_cycle(true);
+  EXPECT_EQ(broken.com_shift, 0.0);
+  EXPECT_GT(std::abs(broken.com_shift / broken.com_expected - 1.0), 0.1);
 }
 
 TEST(Solver, NegativeDensityNamesCellMaterialTimeCause) {
