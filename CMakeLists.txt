@@ -42,6 +42,11 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share)
 file(CREATE_LINK ${SI_RESOURCE_DIR} ${PROJECT_BINARY_DIR}/share/softimpact SYMBOLIC)
 install(DIRECTORY resources/ DESTINATION share/softimpact)
 
+# The solver includes only solver/, the standard library, OpenMP and Eigen: checked here, so a
+# violation stops the configure step (docs/architecture.md).
+include(si_check_includes)
+si_check_solver_includes(${CMAKE_CURRENT_SOURCE_DIR}/solver)
+
 add_subdirectory(solver)
 add_subdirectory(meshing)
 add_subdirectory(driver)

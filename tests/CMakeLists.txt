@@ -35,6 +35,7 @@ function(si_module_tests module)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(layout)
 add_subdirectory(io)
 add_subdirectory(meshing)
 add_subdirectory(euler)
