@@ -84,14 +84,15 @@ inline double stretched(double e, double e_peak, double band) {
 /// e33 = -k33 (e11 + e22), e12 = g12 / 2). The crack band stretches each measure beyond its
 /// strain at strength.
 inline bool erosion_met(const Fabric58Model& md, double e1, double e2, double g, double bd,
-                        double& eps_e) {
+                        double eps_nl, double& eps_e) {
   const double e12 = 0.5 * g;
   const double e3 = -md.k33 * (e1 + e2), tr3 = (e1 + e2 + e3) / 3.0;
   const double d1 = e1 - tr3, d2 = e2 - tr3, d3 = e3 - tr3;
   eps_e = std::sqrt((2.0 / 3.0) * (d1 * d1 + d2 * d2 + d3 * d3 + 2.0 * e12 * e12));
-  return (stretched(eps_e, md.eps_peak_eff, bd) > md.erode_eff) |
-         (stretched(e1, md.e11t, bd) > md.fail11t) | (stretched(-e1, md.e11c, bd) > md.fail11c) |
-         (stretched(e2, md.e22t, bd) > md.fail22t) | (stretched(-e2, md.e22c, bd) > md.fail22c) |
+  const double eff = md.nonlocal ? eps_nl : stretched(eps_e, md.eps_peak_eff, bd);
+  return (eff > md.erode_eff) | (stretched(e1, md.e11t, bd) > md.fail11t) |
+         (stretched(-e1, md.e11c, bd) > md.fail11c) | (stretched(e2, md.e22t, bd) > md.fail22t) |
+         (stretched(-e2, md.e22c, bd) > md.fail22c) |
          (stretched(std::abs(g), md.gms, bd) > md.fail12);
 }
 
@@ -315,8 +316,8 @@ Fabric58Model prepare_fabric58(const Fabric58& card) {
 }
 
 void Fabric58State::resize(std::size_t n) {
-  for (auto* v :
-       {&wa, &wb, &ws, &eps_eff, &wa_t, &wa_c, &wb_t, &wb_c, &ka_t, &ka_c, &kb_t, &kb_c, &ks})
+  for (auto* v : {&wa, &wb, &ws, &eps_eff, &eps_nl, &wa_t, &wa_c, &wb_t, &wb_c, &ka_t, &ka_c, &kb_t,
+                  &kb_c, &ks})
     v->assign(n, 0.0);
   band.assign(n, 1.0);
   failed.assign(n, 0);
@@ -349,6 +350,7 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
   double* eeff = state.eps_eff.data() + first;
   std::uint8_t* failed = state.failed.data() + first;
   const double* band = state.band.data() + first;
+  const double* enl = state.eps_nl.data() + first;
 
   for (std::size_t i = 0; i < count; ++i) {
     const double bd = band[i];
@@ -401,7 +403,7 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
     const double inv_d = 1.0 / (1.0 - da * db * nn);
 
     double eps_e = 0.0;
-    const bool fails = erosion_met(md, e1, e2, g, bd, eps_e);
+    const bool fails = erosion_met(md, e1, e2, g, bd, enl[i], eps_e);
     const std::uint8_t f = static_cast<std::uint8_t>(failed[i] | fails);
     const double alive = f ? 0.0 : 1.0; // failed points carry no stress, forever
 

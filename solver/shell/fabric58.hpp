@@ -59,6 +59,10 @@ struct Fabric58Model {
   double gamma1 = 0, tau1 = 0; ///< effective end of the shear damage curve (= GMS, SC by default)
   double shear_slope = 0;      ///< (SC - tau1) / (GMS - gamma1); 0 when no linear part
   double shear_floor = 0;      ///< SLIMS x SC
+  /// Nonlocal erosion (set by the shell solver, docs/fabric58.md "Nonlocal erosion"): the
+  /// effective-strain criterion compares Fabric58State::eps_nl, the strain averaged over a disk,
+  /// instead of the point's own (crack band off).
+  bool nonlocal = false;
   bool shear_two_part = false; ///< FS = -1 with TAU1 / GAMMA1: curve, line to (GMS, SC), floor
   double interaction = 0;      ///< 1 for FS = +1 (quadratic fibre/matrix-shear interaction), else 0
   double g_over_sc = 0;        ///< GAB / SC, shear term of the FS = +1 drivers
@@ -85,9 +89,12 @@ Fabric58Model prepare_fabric58(const Fabric58& card);
 
 /// History of every integration point (structs of arrays). The owner may add arrays.
 struct Fabric58State {
-  std::vector<double> wa, wb, ws;   ///< damage in a, b and shear, 0..1 (a, b: max over signs)
-  std::vector<double> eps_eff;      ///< effective strain used by the erosion criterion
-  std::vector<std::uint8_t> failed; ///< 1 = point failed (erosion criterion met)
+  std::vector<double> wa, wb, ws; ///< damage in a, b and shear, 0..1 (a, b: max over signs)
+  std::vector<double> eps_eff;    ///< the point's effective strain (sqrt(2/3 e':e'))
+  /// Nonlocal erosion: the effective strain averaged over the neighbourhood, from the previous
+  /// step (filled by the owner; unused otherwise).
+  std::vector<double> eps_nl;
+  std::vector<std::uint8_t> failed;           ///< 1 = point failed (erosion criterion met)
   std::vector<double> wa_t, wa_c, wb_t, wb_c; ///< damage per sign (tension / compression)
   /// Largest driver reached per mode (r = E|eps|/X, FS = +1 with the shear term; shear: |g12|):
   /// the damage law is evaluated only when it grows.

@@ -303,16 +303,7 @@ ShellSolver::ShellSolver(const ShellMesh& mesh, const ShellSection& section,
   for (std::size_t e = 0; e < ne; ++e)
     for (int i = 0; i < 4; ++i) node_slot_[fill[quads_[e][i]]++] = static_cast<int>(4 * e + i);
 
-  // Points.
-  const std::size_t np = ne * npt_;
-  pstrain_.assign(3 * np, 0.0);
-  pfailed_.assign(np, 0);
-  if (material.kind == MaterialKind::fabric58) {
-    fabric_state_.resize(np);
-    for (std::size_t e = 0; e < ne; ++e)
-      fabric58_set_element_size(fabric_model_, fabric_state_, e * npt_, npt_, size0[e]);
-  }
-
+  init_points(size0);
   compute_forces(0.0); // critical steps of the initial geometry
 }
 
@@ -644,6 +635,13 @@ void ShellSolver::compute_forces(double dt) {
       }
     }
 
+    // Nonlocal erosion: next step's averaged strains from this step's (one-step lag).
+    if (fabric_model_.nonlocal) {
+#pragma omp for schedule(static)
+      for (long long e = 0; e < static_cast<long long>(ne); ++e)
+        nonlocal_average(nonlocal_, eroded_, npt, fabric_state_.eps_eff, fabric_state_.eps_nl,
+                         static_cast<std::size_t>(e), static_cast<std::size_t>(e) + 1);
+    }
     // Gather per node in the fixed adjacency order: race-free and thread-count independent.
     const long long nn = static_cast<long long>(nx_.size());
 #pragma omp for schedule(static)
@@ -663,16 +661,7 @@ void ShellSolver::compute_forces(double dt) {
     }
   }
 
-  if (bad >= 0)
-    throw SolverError("shell element " + std::to_string(bad) +
-                      ": inverted or degenerate (area <= 0) at t = " + std::to_string(time_) +
-                      " s");
-  apply_nodal_forces();
-  // With every element eroded nothing limits the step: keep the last one.
-  if (std::isfinite(dtmin))
-    dt_next_ = options_.dt_safety * dtmin;
-  else if (!(dt_next_ > 0.0))
-    dt_next_ = 1e-6;
+  finish_forces(bad, dtmin);
 }
 
 double ShellSolver::step() {

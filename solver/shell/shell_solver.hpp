@@ -8,6 +8,7 @@
 #include "core/history.hpp"
 #include "core/mesh.hpp"
 #include "shell/fabric58.hpp"
+#include "shell/nonlocal.hpp"
 
 #include <array>
 #include <cstddef>
@@ -71,6 +72,9 @@ struct ShellOptions {
   /// barriers cost more than they save. Results are the same either way.
   int parallel_min = 2048;
   HourglassParams hourglass;
+  /// > 0: fabric58 erosion on the effective strain averaged over a disk of this radius
+  /// (nonlocal erosion, docs/fabric58.md); needs the card's regularization = "none".
+  double nonlocal_radius_m = 0.0;
 };
 
 /// Pressure (or traction per area) on the elements. Positive pressure pushes along -n (n the
@@ -206,6 +210,8 @@ private:
   };
 
   void update_springs();
+  void init_points(const std::vector<double>& size0);
+  void finish_forces(long long bad, double dtmin);
   double kinetic_energy(bool synchronised) const;
   std::vector<std::string> reaction_set_names() const; ///< fixed and spring sets, sorted
 
@@ -213,6 +219,7 @@ private:
   ShellMaterial material_;
   ShellOptions options_;
   Fabric58Model fabric_model_;
+  NonlocalWeights nonlocal_; ///< nonlocal erosion weights (empty when off)
   int npt_ = 1;
   double wave_speed_ = 0, shear_g13_ = 0, shear_g23_ = 0, e_max_ = 0, g_max_ = 0;
   std::vector<int> node_ptr_, node_slot_; ///< node -> (element * 4 + corner) adjacency (CSR)

@@ -535,3 +535,22 @@ TEST(Fabric58, CrackBandKeepsFractureEnergy) {
     EXPECT_NEAR(c.eps[c.failed_at], md.e22t + (0.05 - md.e22t) / f, 2e-6);
   }
 }
+
+// Nonlocal erosion: the effective-strain criterion compares the averaged strain the owner puts
+// in eps_nl, not the point's own.
+TEST(Fabric58, NonlocalErosionComparesTheAveragedStrain) {
+  Fabric58 c;
+  c.erods = 0.05;
+  c.erosion = si::Fabric58Erosion::effective_strain;
+  auto md = si::shell::prepare_fabric58(c);
+  md.nonlocal = true;
+  const double lim = 0.05 * std::sqrt(3.0) / 2; // uniaxial strain at which eps_eff = ERODS
+  Fabric58State st = fresh();
+  st.eps_nl[0] = 0.9 * 0.05; // the neighbourhood is below ERODS ...
+  update(md, st, {1.2 * lim, 0.0, 0.0});
+  EXPECT_EQ(st.failed[0], 0); // ... so the point, above it alone, holds
+  EXPECT_GT(st.eps_eff[0], 0.05);
+  st.eps_nl[0] = 1.0001 * 0.05;
+  update(md, st, {0.5 * lim, 0.0, 0.0});
+  EXPECT_EQ(st.failed[0], 1); // the neighbourhood fails it, whatever its own strain
+}

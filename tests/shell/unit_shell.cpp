@@ -333,3 +333,58 @@ TEST(ShellUnit, CaseLaminateMapsToSectionAndMaterial) {
   EXPECT_DOUBLE_EQ(sec.thickness_m, target.thickness_m);
   EXPECT_EQ(material_from(target).kind, MaterialKind::fabric58);
 }
+
+// Nonlocal weights over a disk of radius h_ref / 2 (h_ref = 6.096 mm, the paper's plate
+// element): on the paper's 100 x 100 mesh every element sees itself alone (the law is MAT 58's
+// there); on 200 x 200 an interior element sees itself and its 8 neighbours, symmetrically, with
+// weights summing to 1; an eroded neighbour drops out of the average.
+TEST(ShellUnit, NonlocalWeightsAverageOverTheSameDisk) {
+  const double side = 0.6096, r = 0.5 * side / 100;
+  auto weights = [&](int n) {
+    const si::ShellMesh m = si::shell::structured_rectangle(0, 0, side, side, n, n);
+    return si::shell::nonlocal_weights(m.quads, m.x, m.y, m.z, r);
+  };
+  const auto w100 = weights(100);
+  for (std::size_t e = 0; e < 100 * 100; ++e) {
+    ASSERT_EQ(w100.ptr[e + 1] - w100.ptr[e], 1u) << e;
+    EXPECT_EQ(w100.elem[w100.ptr[e]], static_cast<int>(e));
+    EXPECT_EQ(w100.w[w100.ptr[e]], 1.0);
+  }
+  const auto w200 = weights(200);
+  const std::size_t e = 100 * 200 + 100; // interior
+  ASSERT_EQ(w200.ptr[e + 1] - w200.ptr[e], 9u);
+  double sum = 0, self = 0, edge[4], corner[4];
+  int ne = 0, nc = 0;
+  for (std::size_t k = w200.ptr[e]; k < w200.ptr[e + 1]; ++k) {
+    sum += w200.w[k];
+    const int o = w200.elem[k], di = o % 200 - 100, dj = o / 200 - 100;
+    if (di == 0 && dj == 0)
+      self = w200.w[k];
+    else if (di == 0 || dj == 0)
+      edge[ne++] = w200.w[k];
+    else
+      corner[nc++] = w200.w[k];
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-15);
+  ASSERT_EQ(ne, 4);
+  ASSERT_EQ(nc, 4);
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_EQ(edge[k], edge[0]);
+    EXPECT_EQ(corner[k], corner[0]);
+  }
+  EXPECT_GT(self, edge[0]);
+  EXPECT_GT(edge[0], corner[0]);
+  EXPECT_GT(corner[0], 0.0);
+  // A uniform field stays uniform; an eroded neighbour is left out and the rest renormalised.
+  const std::size_t n200 = 200 * 200;
+  std::vector<std::uint8_t> eroded(n200, 0);
+  std::vector<double> m(n200, 0.03), avg(n200, 0.0);
+  si::shell::nonlocal_average(w200, eroded, 1, m, avg, e, e + 1);
+  EXPECT_NEAR(avg[e], 0.03, 1e-17);
+  m[e + 1] = 1.0; // a hot neighbour raises the average by its weight ...
+  si::shell::nonlocal_average(w200, eroded, 1, m, avg, e, e + 1);
+  EXPECT_NEAR(avg[e], 0.03 + edge[0] * 0.97, 1e-15);
+  eroded[e + 1] = 1; // ... until it erodes
+  si::shell::nonlocal_average(w200, eroded, 1, m, avg, e, e + 1);
+  EXPECT_NEAR(avg[e], 0.03, 1e-17);
+}

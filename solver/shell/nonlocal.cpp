@@ -1,0 +1,107 @@
+#include "shell/nonlocal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace si::shell {
+
+namespace {
+
+constexpr int kSamples = 4; // per element edge
+
+std::array<double, 3> bilinear(const std::array<int, 4>& q, std::span<const double> x,
+                               std::span<const double> y, std::span<const double> z, double u,
+                               double v) {
+  const double N[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
+  std::array<double, 3> p{0, 0, 0};
+  for (int a = 0; a < 4; ++a) {
+    p[0] += N[a] * x[q[a]], p[1] += N[a] * y[q[a]], p[2] += N[a] * z[q[a]];
+  }
+  return p;
+}
+
+} // namespace
+
+NonlocalWeights nonlocal_weights(std::span<const std::array<int, 4>> quads,
+                                 std::span<const double> x, std::span<const double> y,
+                                 std::span<const double> z, double radius_m) {
+  const std::size_t ne = quads.size();
+  // Samples per element and a bucket grid of cell `radius_m` (plus the largest element size) so
+  // each centroid visits only nearby elements.
+  std::vector<std::array<double, 3>> cen(ne), smp(ne * kSamples * kSamples);
+  double reach = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    cen[e] = bilinear(quads[e], x, y, z, 0.5, 0.5);
+    for (int b = 0; b < kSamples; ++b)
+      for (int a = 0; a < kSamples; ++a) {
+        const auto p = bilinear(quads[e], x, y, z, (a + 0.5) / kSamples, (b + 0.5) / kSamples);
+        smp[(e * kSamples + b) * kSamples + a] = p;
+        const double d = std::hypot(p[0] - cen[e][0], p[1] - cen[e][1], p[2] - cen[e][2]);
+        reach = std::max(reach, d);
+      }
+  }
+  const double cell = radius_m + reach;
+  auto key = [&](const std::array<double, 3>& p) {
+    return std::make_tuple(static_cast<long>(std::floor(p[0] / cell)),
+                           static_cast<long>(std::floor(p[1] / cell)),
+                           static_cast<long>(std::floor(p[2] / cell)));
+  };
+  std::map<std::tuple<long, long, long>, std::vector<int>> buckets;
+  for (std::size_t e = 0; e < ne; ++e) buckets[key(cen[e])].push_back(static_cast<int>(e));
+
+  NonlocalWeights W;
+  W.ptr.assign(ne + 1, 0);
+  const double r2 = radius_m * radius_m;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto [bx, by, bz] = key(cen[e]);
+    std::vector<std::pair<int, int>> row; // (element, samples inside)
+    for (long i = bx - 1; i <= bx + 1; ++i)
+      for (long j = by - 1; j <= by + 1; ++j)
+        for (long k = bz - 1; k <= bz + 1; ++k) {
+          const auto it = buckets.find({i, j, k});
+          if (it == buckets.end()) continue;
+          for (int o : it->second) {
+            int inside = 0;
+            for (int s = 0; s < kSamples * kSamples; ++s) {
+              const auto& p = smp[static_cast<std::size_t>(o) * kSamples * kSamples + s];
+              const double dx = p[0] - cen[e][0], dy = p[1] - cen[e][1], dz = p[2] - cen[e][2];
+              inside += dx * dx + dy * dy + dz * dz < r2;
+            }
+            if (inside > 0) row.emplace_back(o, inside);
+          }
+        }
+    if (row.empty()) row.emplace_back(static_cast<int>(e), 1);
+    std::sort(row.begin(), row.end()); // a fixed order: the sums do not depend on the buckets
+    double total = 0;
+    for (const auto& r : row) total += r.second;
+    for (const auto& [o, n] : row) {
+      W.elem.push_back(o);
+      W.w.push_back(n / total);
+    }
+    W.ptr[e + 1] = W.elem.size();
+  }
+  return W;
+}
+
+void nonlocal_average(const NonlocalWeights& W, std::span<const std::uint8_t> eroded, int npt,
+                      std::span<const double> m, std::span<double> avg, std::size_t e0,
+                      std::size_t e1) {
+  const std::size_t np = static_cast<std::size_t>(npt);
+  for (std::size_t e = e0; e < e1; ++e) {
+    if (eroded[e]) continue;
+    double wsum = 0;
+    for (std::size_t r = W.ptr[e]; r < W.ptr[e + 1]; ++r) wsum += eroded[W.elem[r]] ? 0.0 : W.w[r];
+    for (std::size_t k = 0; k < np; ++k) {
+      double s = 0;
+      for (std::size_t r = W.ptr[e]; r < W.ptr[e + 1]; ++r) {
+        const std::size_t j = static_cast<std::size_t>(W.elem[r]);
+        if (!eroded[j]) s += W.w[r] * m[j * np + k];
+      }
+      avg[e * np + k] = wsum > 0 ? s / wsum : m[e * np + k];
+    }
+  }
+}
+
+} // namespace si::shell

@@ -1,0 +1,36 @@
+#pragma once
+// Nonlocal averaging of a per-point measure over the shell surface (docs/fabric58.md, "Nonlocal
+// erosion"): each element sees the area-weighted mean over a disk of fixed radius around its
+// centroid, so a strain peak that a finer mesh resolves is averaged over the same area a coarse
+// element represents.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace si::shell {
+
+/// Element-to-element weights (CSR): row e lists the elements j whose area lies within `radius`
+/// of e's centroid and the fraction w_ej of that area (rows sum to 1). Initial configuration.
+struct NonlocalWeights {
+  std::vector<std::size_t> ptr; ///< row e: [ptr[e], ptr[e + 1])
+  std::vector<int> elem;
+  std::vector<double> w;
+};
+
+/// Weights for quads (node indices into x, y, z): each element is sampled at 4 x 4 points of
+/// its bilinear map, a sample counting for its element when within `radius_m` of the centroid
+/// of e. An element whose own samples all lie outside gets itself alone (w = 1).
+NonlocalWeights nonlocal_weights(std::span<const std::array<int, 4>> quads,
+                                 std::span<const double> x, std::span<const double> y,
+                                 std::span<const double> z, double radius_m);
+
+/// avg[e * npt + k] = sum_j w_ej m[j * npt + k] / sum_j w_ej over the elements j that are not
+/// eroded, for elements [e0, e1) (an eroded element keeps its value). Each row is a gather in a
+/// fixed order: thread-count independent.
+void nonlocal_average(const NonlocalWeights& W, std::span<const std::uint8_t> eroded, int npt,
+                      std::span<const double> m, std::span<double> avg, std::size_t e0,
+                      std::size_t e1);
+
+} // namespace si::shell
