@@ -2,6 +2,7 @@
 // short summary. The output is itself a valid case file.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "driver/resources.hpp"
 #include "io/case_file.hpp"
 #include "shell/fabric58.hpp"
 
@@ -19,10 +20,25 @@ struct InfoOptions {
   bool defaults = false;
 };
 
+/// The run's resource estimate (docs/performance.md, "Memory"), or why there is none.
+std::string resources_comment(const si::Case& c) {
+  try {
+    const auto e = si::driver::estimate_resources(c);
+    return fmt::format(
+        "#   resources: {} Euler cells, {} shells, {} coupling points; memory "
+        "about {:.3g} GB (available {:.3g} GB); {} frames, about {:.3g} GB of disk\n",
+        e.cells, e.shells, e.coupling_points, e.memory_bytes / 1e9,
+        si::driver::available_memory_bytes() / 1e9, e.frames, e.disk_bytes / 1e9);
+  } catch (const si::InputError& err) {
+    return fmt::format("#   resources: not estimated: {}\n", err.what());
+  }
+}
+
 std::string summary_comment(const si::Case& c) {
   const si::io::CaseSummary s = si::io::summarize(c);
   const auto& t = c.target;
   std::string out = "# Summary (estimates; the mesher and the Euler set-up decide the details)\n";
+  out += resources_comment(c);
   out += fmt::format("#   projectile: {:.4g} kg, {:.4g} m/s, kinetic energy {:.4g} J, momentum "
                      "{:.4g} N s\n",
                      s.projectile_mass_kg, c.projectile.velocity_m_s, s.kinetic_energy_J,

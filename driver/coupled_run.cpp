@@ -4,6 +4,7 @@
 #include "coupling/coupling.hpp"
 #include "driver/euler_frame.hpp"
 #include "driver/progress.hpp"
+#include "driver/resources.hpp"
 #include "driver/run_common.hpp"
 #include "meshing/targets.hpp"
 
@@ -23,8 +24,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Euler grid around the projectile and the impact region (symmetry none: the shell is whole).
-/// z = 0 (the impact point) is a node plane, so the flat plate starts on grid nodes.
+} // namespace
+
+// Euler grid around the projectile and the impact region (symmetry none: the shell is whole).
+// z = 0 (the impact point) is a node plane, so the flat plate starts on grid nodes.
 GridSpec coupled_grid(const Case& c) {
   const EulerConfig& e = c.euler;
   const double h = e.cell_size_m;
@@ -49,8 +52,6 @@ GridSpec coupled_grid(const Case& c) {
                      fmt::format("gives {} cells (over 4e8): use larger cells", g.num_cells()));
   return g;
 }
-
-} // namespace
 
 HoleStats eroded_clusters(const shell::ShellSolver& s) {
   const std::size_t ne = s.num_elements();
@@ -554,10 +555,12 @@ struct CoupledRunner {
 RunResult run_coupled_case(const Case& c, const fs::path& out_dir, RunObserver& obs,
                            const CoupledRunOptions& opt) {
   if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
-  if (opt.write_files) prepare_run_dir(c, out_dir);
+  // Bad input writes nothing: the estimate and the model's own checks come first.
+  check_resources(c, out_dir);
   const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
   CoupledRunner run(c, obs, opt);
   omp_set_num_threads(threads); // Gmsh (meshing) may have changed the OpenMP thread count
+  if (opt.write_files) prepare_run_dir(c, out_dir);
   return run_with_outputs(run, c, out_dir, obs, opt.write_files);
 }
 

@@ -28,9 +28,9 @@ inline constexpr double kEndMaxTransits = 6.0;
 inline constexpr double kEndMomentumFraction = 0.01;
 
 struct CoupledRunOptions {
-  double end_time_s = -1;               ///< < 0: the case's end time
-  bool use_mesh = true;                 ///< projectile fractions from the Gmsh cylinder mesh
-  bool write_files = true;              ///< false: no files (tests); out_dir is ignored
+  double end_time_s = -1;  ///< < 0: the case's end time
+  bool use_mesh = true;    ///< projectile fractions from the Gmsh cylinder mesh
+  bool write_files = true; ///< false: no files (tests); out_dir is ignored
   /// Penalty coupling parameters (docs/coupling.md) beyond the case's [coupling] table, which
   /// always sets stiffness, volume fraction, damping and points per edge.
   coupling::CouplingOptions coupling{};
@@ -44,6 +44,10 @@ struct CoupledRunOptions {
 
 /// Eroded-element clusters (connected through shared nodes) and their areas in the initial
 /// configuration: the holes of the verdict (docs/threshold.md).
+/// The Euler grid a coupled run uses (symmetry none: the shell is whole); z = 0 (the impact
+/// point) is a node plane. InputError for a cell size outside (0, 0.05] m or over 4e8 cells.
+GridSpec coupled_grid(const Case& c);
+
 struct HoleStats {
   long long clusters = 0, largest_elements = 0;
   double area_m2 = 0, largest_m2 = 0; ///< all eroded elements; the largest cluster

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "driver/euler_frame.hpp"
 #include "driver/progress.hpp"
+#include "driver/resources.hpp"
 #include "driver/run_common.hpp"
 #include "meshing/projectile.hpp"
 
@@ -369,11 +370,14 @@ RunResult simulate(const Case& c, RunObserver& obs, const SimulateOptions& opt) 
 
 RunResult run_case(const Case& c, const fs::path& out_dir, RunObserver& obs) {
   if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
-  prepare_run_dir(c, out_dir);
+  // Every check that can reject the case runs before the folder is made: bad input writes
+  // nothing (the estimate first, then the model's own checks while it is built).
+  check_resources(c, out_dir);
   SimulateOptions opt;
   const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
   Runner run(c, obs, opt);
   omp_set_num_threads(threads); // Gmsh (meshing) may have changed the OpenMP thread count
+  prepare_run_dir(c, out_dir);
   if (!c.euler.cells[0] && c.projectile.resolved.viscosity_Pa_s != 0.0)
     obs.on_log(LogLevel::warning, "gelatin viscosity is not modelled by the Euler solver yet");
   return run_with_outputs(run, c, out_dir, obs, true);

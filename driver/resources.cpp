@@ -1,0 +1,116 @@
+#include "driver/resources.hpp"
+
+#include "core/error.hpp"
+#include "driver/coupled_run.hpp"
+#include "driver/run_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <string>
+
+namespace si::driver {
+
+namespace {
+
+/// Shell count and mean element area of the target's mesh (no meshing).
+std::pair<std::uint64_t, double> shell_count(const TargetConfig& t) {
+  if (t.kind == TargetKind::plate) {
+    const double n = std::max(1, t.elements_per_side);
+    const double a = t.side_m / n;
+    return {static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(n), a * a};
+  }
+  if (t.kind == TargetKind::half_ring) {
+    const double nc = std::max(1, t.circumferential_elements);
+    const double na = std::max(1, t.axial_elements);
+    const double a = (std::numbers::pi * 0.5 * t.diameter_m / nc) * (t.width_m / na);
+    return {static_cast<std::uint64_t>(nc) * static_cast<std::uint64_t>(na), a};
+  }
+  return {0, 0.0};
+}
+
+std::string gib(double bytes) {
+  return fmt::format("{:.2f} GiB", bytes / (1024.0 * 1024 * 1024));
+}
+
+} // namespace
+
+ResourceEstimate estimate_resources(const Case& c) {
+  ResourceEstimate e;
+  const GridSpec g =
+      c.target.kind == TargetKind::rigid_plate ? make_rigid_plate_model(c).grid : coupled_grid(c);
+  e.cells = g.num_cells();
+  const auto [shells, area] = shell_count(c.target);
+  e.shells = shells;
+  if (shells > 0) {
+    const double h = c.euler.cell_size_m;
+    const double npe = std::max(2.0, std::ceil(2.0 * std::sqrt(area) / h - 1e-9));
+    e.coupling_points =
+        static_cast<std::uint64_t>(std::min(1e18, static_cast<double>(shells) * npe * npe));
+  }
+  if (c.output.frames && c.run.output_interval_s > 0) {
+    // The momentum rule may run to 6 l / V0; otherwise the end time.
+    const double t_end =
+        c.run.end_rule == EndRule::momentum && c.projectile.velocity_m_s > 0
+            ? std::max(c.run.end_time_s, 6.0 * c.projectile.length_m / c.projectile.velocity_m_s)
+            : c.run.end_time_s;
+    e.frames = static_cast<std::uint64_t>(std::ceil(t_end / c.run.output_interval_s)) + 1;
+  }
+  const double cells = static_cast<double>(e.cells), sh = static_cast<double>(e.shells);
+  e.memory_bytes = kBaseBytes + kBytesPerCell * cells + kBytesPerShell * sh +
+                   kBytesPerPoint * static_cast<double>(e.coupling_points);
+  e.disk_bytes =
+      static_cast<double>(e.frames) * (kFrameBytesPerCell * cells + kFrameBytesPerShell * sh);
+  return e;
+}
+
+double available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024.0;
+  return std::numeric_limits<double>::infinity();
+}
+
+void check_resources(const Case& c, const ResourceEstimate& e, double memory_bytes,
+                     double disk_bytes) {
+  if (e.memory_bytes > memory_bytes) {
+    const bool shells_dominate = kBytesPerShell * static_cast<double>(e.shells) >
+                                 kBytesPerCell * static_cast<double>(e.cells);
+    const char* key = !shells_dominate                     ? "euler.cell_size_m"
+                      : c.target.kind == TargetKind::plate ? "target.elements_per_side"
+                                                           : "target.circumferential_elements";
+    throw InputError(c.source_file, 0, key,
+                     fmt::format("the run needs about {} of memory ({} Euler cells, {} shells, {} "
+                                 "coupling points) but {} is available: use a coarser mesh",
+                                 gib(e.memory_bytes), e.cells, e.shells, e.coupling_points,
+                                 gib(memory_bytes)));
+  }
+  if (e.disk_bytes > disk_bytes)
+    throw InputError(c.source_file, 0, "run.output_interval_s",
+                     fmt::format("{} frames need about {} of disk but {} is free: write fewer "
+                                 "frames (a larger output_interval_s, or output.frames = false)",
+                                 e.frames, gib(e.disk_bytes), gib(disk_bytes)));
+}
+
+void check_resources(const Case& c, const std::filesystem::path& out_dir) {
+  const ResourceEstimate e = estimate_resources(c);
+  if (out_dir.empty()) { // nothing is written (CoupledRunOptions::write_files off)
+    check_resources(c, e, available_memory_bytes(), std::numeric_limits<double>::infinity());
+    return;
+  }
+  std::filesystem::path p = std::filesystem::absolute(out_dir);
+  while (!p.empty() && !std::filesystem::exists(p) && p != p.root_path()) p = p.parent_path();
+  std::error_code ec;
+  const auto space = std::filesystem::space(p, ec);
+  const double disk =
+      ec ? std::numeric_limits<double>::infinity() : static_cast<double>(space.available);
+  check_resources(c, e, available_memory_bytes(), disk);
+}
+
+} // namespace si::driver

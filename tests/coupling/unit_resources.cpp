@@ -1,0 +1,84 @@
+// Resources estimated before any work, and bad input that writes nothing (issue 13): a case
+// that cannot fit, or that breaks a grid limit, is refused before the run folder exists.
+#include "core/error.hpp"
+#include "driver/resources.hpp"
+#include "driver/run.hpp"
+#include "io/case_file.hpp"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace si::driver {
+namespace {
+
+Case shipped(const char* name) {
+  return io::load_case(fs::path(SI_RESOURCE_DIR) / "cases" / (std::string(name) + ".toml"));
+}
+
+struct Quiet : RunObserver {};
+
+/// The key of the InputError `run_any` throws for `c`, and whether the folder stayed absent.
+std::pair<std::string, bool> refuse(const Case& c, const std::string& tag) {
+  const fs::path dir = fs::path(SI_BINARY_DIR) / "test_tmp" / ("rejected_" + tag);
+  fs::remove_all(dir);
+  Quiet obs;
+  std::string key = "(no error)";
+  try {
+    (void)run_any(c, dir, obs);
+  } catch (const InputError& e) {
+    key = e.key();
+  }
+  return {key, !fs::exists(dir)};
+}
+
+TEST(Resources, RejectedCasesWriteNothing) {
+  Case big = shipped("plate_154");
+  big.target.elements_per_side = 100000; // 1e10 shells: refused by the estimate
+  EXPECT_EQ(refuse(big, "big"), std::make_pair(std::string("target.elements_per_side"), true));
+  Case coarse = shipped("plate_154");
+  coarse.euler.cell_size_m = 0.5; // over the 0.05 m limit
+  EXPECT_EQ(refuse(coarse, "cell"), std::make_pair(std::string("euler.cell_size_m"), true));
+  Case tiny = shipped("wilbeck_117");
+  tiny.euler.cell_size_m = 1e-5; // 7.7e12 cells: over the 4e8 limit
+  EXPECT_EQ(refuse(tiny, "tiny"), std::make_pair(std::string("euler.cell_size_m"), true));
+}
+
+// The paper's plate: 62 x 62 x 48 cells, 100 x 100 shells with 3 x 3 points each; the memory
+// estimate is an upper bound of the measured 243 MB resident, within 1.5 x.
+TEST(Resources, EstimateCountsThePapersPlate) {
+  Case c = shipped("plate_154");
+  const ResourceEstimate e = estimate_resources(c);
+  EXPECT_EQ(e.cells, 62u * 62u * 48u);
+  EXPECT_EQ(e.shells, 10000u);
+  EXPECT_EQ(e.coupling_points, 90000u);
+  EXPECT_EQ(e.frames, 29u); // 1.4 ms every 0.05 ms, and frame 0
+  EXPECT_GE(e.memory_bytes, 243e6);
+  EXPECT_LE(e.memory_bytes, 1.5 * 243e6);
+  c.output.frames = false;
+  EXPECT_EQ(estimate_resources(c).disk_bytes, 0.0);
+}
+
+TEST(Resources, LimitsNameTheKeyToChange) {
+  const Case w = shipped("wilbeck_117");
+  const ResourceEstimate e = estimate_resources(w);
+  try {
+    check_resources(w, e, 1e8, 1e15);
+    FAIL() << "100 MB accepted";
+  } catch (const InputError& err) {
+    EXPECT_EQ(err.key(), "euler.cell_size_m");
+    EXPECT_NE(std::string(err.what()).find("GiB"), std::string::npos) << err.what();
+  }
+  try {
+    check_resources(w, e, 1e15, 1e3);
+    FAIL() << "1 kB of disk accepted";
+  } catch (const InputError& err) {
+    EXPECT_EQ(err.key(), "run.output_interval_s");
+  }
+  EXPECT_NO_THROW(check_resources(w, e, 1e15, 1e15));
+}
+
+} // namespace
+} // namespace si::driver
