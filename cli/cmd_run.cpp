@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "driver/coupled_run.hpp"
+#include "driver/run.hpp"
 #include "driver/run_case.hpp"
 #include "io/case_file.hpp"
 
@@ -101,33 +102,30 @@ void add_run_command(CLI::App& app) {
                          : (!c.output.directory.empty() ? std::filesystem::path(c.output.directory)
                                                         : std::filesystem::path("runs") / c.name);
     TerminalProgress obs;
-    driver::RunResult r;
-    if (c.target.kind != TargetKind::rigid_plate) {
+    const bool coupled = c.target.kind != TargetKind::rigid_plate;
+    if (coupled) {
       fmt::print("case {}: {} m/s onto a {} (coupled Euler + shell), {} thread(s) -> {}\n", c.name,
                  c.projectile.velocity_m_s, io::to_string(c.target.kind), omp_get_max_threads(),
                  dir.string());
-      try {
-        r = driver::run_coupled_case(c, dir, obs);
-      } catch (...) {
-        obs.finish();
-        throw;
-      }
-      obs.finish();
-      print_coupled_summary(r, dir);
-      return;
+    } else {
+      const auto model = driver::make_rigid_plate_model(c);
+      fmt::print(
+          "case {}: {} m/s, Euler grid {} x {} x {} cells of {:.1f} mm, {} thread(s) -> {}\n",
+          c.name, c.projectile.velocity_m_s, model.grid.cells[0], model.grid.cells[1],
+          model.grid.cells[2], model.grid.spacing[0] * 1e3, omp_get_max_threads(), dir.string());
     }
-    const auto model = driver::make_rigid_plate_model(c);
-    fmt::print("case {}: {} m/s, Euler grid {} x {} x {} cells of {:.1f} mm, {} thread(s) -> {}\n",
-               c.name, c.projectile.velocity_m_s, model.grid.cells[0], model.grid.cells[1],
-               model.grid.cells[2], model.grid.spacing[0] * 1e3, omp_get_max_threads(),
-               dir.string());
+    driver::RunResult r;
     try {
-      r = driver::run_case(c, dir, obs);
+      r = driver::run_any(c, dir, obs); // the only dispatch, as Studio's
     } catch (...) {
       obs.finish();
       throw;
     }
     obs.finish();
+    if (coupled) {
+      print_coupled_summary(r, dir);
+      return;
+    }
     const Summary& s = r.summary;
     fmt::print("{} at t = {:.4f} ms after {} cycles in {:.1f} s ({:.2f} M cell-cycles/s)\n",
                r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"),
