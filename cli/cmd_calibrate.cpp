@@ -32,14 +32,6 @@ struct Target {
 };
 
 // wilbeck-theory.csv, 10 % porosity column (peak P_N); plateau: incompressible stagnation 1.
-std::vector<Target> default_targets() {
-  return {{100, 15.97, 1.0},
-          {117, 15.14, 1.0},
-          {150, 13.75, 1.0},
-          {200, 12.13, 1.0},
-          {250, 10.92, 1.0}};
-}
-
 std::vector<Target> read_targets(const fs::path& csv, double porosity, double plateau) {
   std::ifstream in(csv);
   if (!in) throw InputError(csv.string(), 0, "", "cannot read the targets file");
@@ -84,7 +76,9 @@ void add_calibrate_command(CLI::App& app) {
                   "cases/wilbeck_117.toml)");
   cmd->add_option("-o,--output", out_file,
                   "material file to write (default the shipped materials/gelatin_wilbeck.toml)");
-  cmd->add_option("--targets", targets_csv, "wilbeck-theory.csv style targets (default: built in)");
+  cmd->add_option(
+      "--targets", targets_csv,
+      "wilbeck-theory.csv style targets (default: the shipped reference/wilbeck-theory.csv)");
   cmd->add_option("--porosity", porosity, "targets column (0 or 0.10)");
   cmd->add_option("--plateau", plateau, "plateau P_N target (theory: about 1)");
   cmd->add_option("--cell-size", cell, "Euler cell size, m (default: the case's)");
@@ -103,11 +97,9 @@ void add_calibrate_command(CLI::App& app) {
     Case base = io::load_case(base_case);
     if (cell > 0) base.euler.cell_size_m = cell;
     const auto targets =
-        targets_csv.empty() && porosity == 0.10 && plateau == 1.0
-            ? default_targets()
-            : read_targets(targets_csv.empty() ? io::data_dir() / "reference" / "wilbeck-theory.csv"
-                                               : fs::path(targets_csv),
-                           porosity, plateau);
+        read_targets(targets_csv.empty() ? io::data_dir() / "reference" / "wilbeck-theory.csv"
+                                         : fs::path(targets_csv),
+                     porosity, plateau);
     const double rho0 = base.projectile.density_kg_m3;
     // Parameters: (c0, k) or (C1, C2, C3) in GPa.
     auto coeffs = [&](const std::vector<double>& x) {

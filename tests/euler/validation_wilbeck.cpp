@@ -5,20 +5,31 @@
 // tables to SI_BINARY_DIR/validation_wilbeck/ (docs/validation.md lists the command).
 #include "driver/run_case.hpp"
 #include "io/case_file.hpp"
+#include "io/history_io.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <vector>
 
 namespace {
 struct Target {
   int v;
   double peak;
 };
-constexpr Target kTargets[] = {
-    {100, 15.97}, {117, 15.14}, {150, 13.75}, {200, 12.13}, {250, 10.92}};
+/// The 10 % porosity rows of resources/reference/wilbeck-theory.csv: the one copy of the targets.
+std::vector<Target> targets() {
+  const si::History ref = si::io::read_history_csv(std::filesystem::path(SI_RESOURCE_DIR) /
+                                                   "reference" / "wilbeck-theory.csv");
+  const auto *v = ref.find("V0_m_s"), *z = ref.find("porosity"), *peak = ref.find("P_N_peak");
+  std::vector<Target> t;
+  for (std::size_t i = 0; v && z && peak && i < ref.rows(); ++i)
+    if (std::abs(z->values[i] - 0.10) < 1e-9)
+      t.push_back({static_cast<int>(std::lround(v->values[i])), peak->values[i]});
+  return t;
+}
 } // namespace
 
 class Wilbeck : public ::testing::TestWithParam<Target> {};
@@ -65,5 +76,5 @@ TEST_P(Wilbeck, CalibratedModelMatchesTheory) {
   EXPECT_LT(std::abs(m.energy_error_rel), 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(Velocities, Wilbeck, ::testing::ValuesIn(kTargets),
+INSTANTIATE_TEST_SUITE_P(Velocities, Wilbeck, ::testing::ValuesIn(targets()),
                          [](const auto& p) { return "V" + std::to_string(p.param.v); });
