@@ -1,0 +1,1 @@
+si_module_tests(driver LIBS si::driver)
