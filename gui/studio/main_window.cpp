@@ -465,8 +465,13 @@ bool MainWindow::preview_case() {
     const si::Case c = form_->to_case();
     auto f = std::make_shared<const si::Frame>(case_preview(c));
     const std::size_t elements = f->shell ? f->shell->quads.size() : 0;
+    const auto cells = f->grid ? f->grid->cells : std::array<int, 3>{0, 0, 0};
     results_->set_frames({std::move(f)}, QString::fromStdString(c.name) + tr(" (preview)"));
-    log_message(0, tr("preview: %1 target elements").arg(elements));
+    log_message(0, tr("preview: %1 target elements, Euler grid %2 x %3 x %4 cells")
+                       .arg(elements)
+                       .arg(cells[0])
+                       .arg(cells[1])
+                       .arg(cells[2]));
     return true;
   } catch (const std::exception& e) {
     log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));

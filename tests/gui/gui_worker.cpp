@@ -1,10 +1,13 @@
 // The worker: a run in a QThread reports progress and frames through queued signals, pauses,
 // cancels promptly and leaves a readable histories.csv; the case form rejects bad input.
+#include "driver/coupled_run.hpp"
+#include "driver/run_case.hpp"
 #include "io/case_file.hpp"
 #include "io/history_io.hpp"
 #include "io/results_reader.hpp"
 #include "studio/case_form.hpp"
 #include "studio/case_io.hpp"
+#include "studio/case_preview.hpp"
 #include "studio/results_panel.hpp"
 #include "studio/run_controller.hpp"
 #include "studio/synthetic_run.hpp"
@@ -14,6 +17,7 @@
 #include <QTest>
 #include <QThread>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -230,4 +234,30 @@ TEST(Fringes, OfferDamagePerDirectionLayersDisplacementAndResultants) {
   EXPECT_EQ(fields, expected);
   EXPECT_EQ(fr.back().label, "Damage a, ply 1");
   EXPECT_EQ(fr[7].label, "Stress resultant N_xx [N/m]");
+}
+
+// The preview shows the grid the run will use (the driver's own sizing), not a made-up one, and
+// the projectile in it with about its volume.
+TEST(CasePreview, ShowsTheRunsGrid) {
+  for (const char* name : {"plate_154", "wilbeck_117"}) {
+    const si::Case c = si::io::load_case(std::filesystem::path(SI_RESOURCE_DIR) / "cases" /
+                                         (std::string(name) + ".toml"));
+    const si::Frame f = si::studio::case_preview(c);
+    ASSERT_TRUE(f.grid.has_value());
+    const si::GridSpec g = c.target.kind == si::TargetKind::rigid_plate
+                               ? si::driver::make_rigid_plate_model(c).grid
+                               : si::driver::coupled_grid(c);
+    EXPECT_EQ(f.grid->cells, g.cells) << name;
+    EXPECT_EQ(f.grid->origin, g.origin) << name;
+    double filled = 0;
+    for (double v : f.grid->cell_fields.at(0).values) filled += v;
+    const double h = g.spacing[0];
+    const double cyl = std::numbers::pi * 0.25 * c.projectile.diameter_m * c.projectile.diameter_m *
+                       c.projectile.length_m;
+    const double sym =
+        c.target.kind == si::TargetKind::rigid_plate && c.euler.symmetry == si::Symmetry::quarter
+            ? 0.25
+            : 1.0;
+    EXPECT_NEAR(filled * h * h * h / (sym * cyl), 1.0, 0.15) << name;
+  }
 }
