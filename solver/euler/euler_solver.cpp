@@ -1179,6 +1179,10 @@ void EulerSolver::update_parallel() {
 
 // ------------------------------------------------------------------------------------- cycle
 void EulerSolver::step(double dt_limit) {
+  step(dt_limit, {});
+}
+
+void EulerSolver::step(double dt_limit, const std::function<void(Phase)>& after) {
   if (!initialised_) initialise();
   const double dt = std::min(dt_next_, dt_limit);
   if (!(dt_next_ > 0.0) || dt_next_ < opt_.dt_min_fraction * dt_initial_) {
@@ -1188,95 +1192,15 @@ void EulerSolver::step(double dt_limit) {
              " s)");
   }
   lagrange_step(dt);
+  if (after) after(Phase::lagrange);
   remap(dt);
+  if (after) after(Phase::remap);
   refresh();
+  if (after) after(Phase::refresh);
   time_ += dt;
   dt_last_ = dt;
   ++cycle_;
   cell_pass();
-}
-
-// ------------------------------------------------------------------------------------ queries
-double EulerSolver::total_mass(int m) const {
-  double s = 0;
-  for (std::size_t c = 0; c < nc_; ++c) s += mass_[m][c];
-  return s;
-}
-
-double EulerSolver::kinetic_energy() const {
-  double s = 0;
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
-        const std::size_t nd = node_index(i, j, k);
-        s += 0.5 * nmass_[nd] *
-             (u_[0][nd] * u_[0][nd] + u_[1][nd] * u_[1][nd] + u_[2][nd] * u_[2][nd]);
-      }
-  return s;
-}
-
-double EulerSolver::internal_energy() const {
-  double s = 0;
-  for (int k = lo_[2]; k < hi_[2]; ++k)
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        for (int m : massive_) s += ener_[m][c];
-      }
-  return s;
-}
-
-std::array<double, 3> EulerSolver::momentum() const {
-  std::array<double, 3> s{0, 0, 0};
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
-        const std::size_t nd = node_index(i, j, k);
-        for (int d = 0; d < 3; ++d) s[d] += nmass_[nd] * u_[d][nd];
-      }
-  return s;
-}
-
-// ------------------------------------------------------------------------ analytic set-ups
-namespace {
-template <class Inside>
-std::vector<double> fractions(const GridSpec& g, int samples, Inside inside) {
-  std::vector<double> f(g.num_cells(), 0.0);
-  const int s = std::max(1, samples);
-  const double w = 1.0 / (static_cast<double>(s) * s * s);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < g.cells[2]; ++k)
-    for (int j = 0; j < g.cells[1]; ++j)
-      for (int i = 0; i < g.cells[0]; ++i) {
-        int cnt = 0;
-        for (int c = 0; c < s; ++c)
-          for (int b = 0; b < s; ++b)
-            for (int a = 0; a < s; ++a) {
-              const double x = g.origin[0] + (i + (a + 0.5) / s) * g.spacing[0];
-              const double y = g.origin[1] + (j + (b + 0.5) / s) * g.spacing[1];
-              const double z = g.origin[2] + (k + (c + 0.5) / s) * g.spacing[2];
-              cnt += inside(x, y, z) ? 1 : 0;
-            }
-        f[g.index(i, j, k)] = cnt * w;
-      }
-  return f;
-}
-} // namespace
-
-std::vector<double> sphere_fractions(const GridSpec& g, std::array<double, 3> c, double r,
-                                     int samples) {
-  return fractions(g, samples, [&](double x, double y, double z) {
-    const double dx = x - c[0], dy = y - c[1], dz = z - c[2];
-    return dx * dx + dy * dy + dz * dz <= r * r;
-  });
-}
-
-std::vector<double> cylinder_fractions(const GridSpec& g, double x0, double y0, double r, double z0,
-                                       double z1, int samples) {
-  return fractions(g, samples, [&](double x, double y, double z) {
-    const double dx = x - x0, dy = y - y0;
-    return dx * dx + dy * dy <= r * r && z >= z0 && z <= z1;
-  });
 }
 
 } // namespace si::euler

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <span>
 #include <string>
@@ -82,6 +83,11 @@ public:
   /// One full cycle. Throws SolverError (cell, material, time, cause) on breakdown.
   /// `dt_limit` clips the step (to land on an output or end time).
   void step(double dt_limit = std::numeric_limits<double>::infinity());
+  /// The cycle's phases, for an observer called after each (tests check each phase's balance on
+  /// the real cycle, sweep order alternation included).
+  enum class Phase { lagrange, remap, refresh };
+  /// step() with `after(phase)` called after the Lagrange step, the remap and the refresh.
+  void step(double dt_limit, const std::function<void(Phase)>& after);
   /// Step estimate from the current state (what the next step() will use).
   double next_dt() const { return dt_next_; }
 

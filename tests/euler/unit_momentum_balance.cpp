@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace {
 si::Case coarse_case() {
@@ -38,27 +39,31 @@ TEST(MomentumBalance, EachPhaseClosesOnCoarsePlate) {
   EXPECT_LT(std::abs(s.totals().discarded_momentum_N_s[2]), 1e-12 * std::abs(mv0));
   double worst[3] = {0, 0, 0}; // largest unexplained change per phase: lagrange, remap, refresh
   const double t_end = 0.5 * c.run.end_time_s;
+  long long cycles = 0;
   while (s.time() < t_end) {
-    const double dt = s.next_dt();
-    const auto T0 = s.totals();
-    const double a = s.momentum()[2];
-    s.lagrange_step(dt);
-    const auto T1 = s.totals();
-    const double b = s.momentum()[2];
-    s.remap(dt);
-    const auto T2 = s.totals();
-    const double cc = s.momentum()[2];
-    s.refresh();
-    const double d = s.momentum()[2];
-    worst[0] =
-        std::max(worst[0], std::abs(b - a + T1.wall_impulse_N_s[2] - T0.wall_impulse_N_s[2]));
-    worst[1] =
-        std::max(worst[1], std::abs(cc - b + T2.wall_impulse_N_s[2] - T1.wall_impulse_N_s[2] +
-                                    T2.outflow_momentum_N_s[2] - T1.outflow_momentum_N_s[2]));
-    worst[2] = std::max(worst[2], std::abs(d - cc));
-    s.set_time(s.time() + dt);
-    s.cell_pass();
+    // The real cycle (EulerSolver::step, sweep order alternating), observed after each phase.
+    using Phase = si::euler::EulerSolver::Phase;
+    si::euler::Totals T0 = s.totals(), T1 = T0;
+    double a = s.momentum()[2], b = a, cc = a;
+    s.step(std::numeric_limits<double>::infinity(), [&](Phase ph) {
+      const double m = s.momentum()[2];
+      if (ph == Phase::lagrange) {
+        T1 = s.totals(), b = m;
+        worst[0] =
+            std::max(worst[0], std::abs(b - a + T1.wall_impulse_N_s[2] - T0.wall_impulse_N_s[2]));
+      } else if (ph == Phase::remap) {
+        const auto T2 = s.totals();
+        cc = m;
+        worst[1] =
+            std::max(worst[1], std::abs(cc - b + T2.wall_impulse_N_s[2] - T1.wall_impulse_N_s[2] +
+                                        T2.outflow_momentum_N_s[2] - T1.outflow_momentum_N_s[2]));
+      } else {
+        worst[2] = std::max(worst[2], std::abs(m - cc));
+      }
+    });
+    ++cycles;
   }
+  EXPECT_EQ(s.cycle(), cycles); // the cycle counter advances (the sweep order alternates)
   std::printf("worst unexplained momentum change per cycle / m V0: lagrange %.1e, remap %.1e, "
               "refresh %.1e\n",
               worst[0] / std::abs(mv0), worst[1] / std::abs(mv0), worst[2] / std::abs(mv0));

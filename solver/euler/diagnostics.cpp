@@ -1,0 +1,47 @@
+// EulerSolver's totals over the active box (mass, kinetic and internal energy, momentum): the
+// diagnostics the drivers and the tests read. Kept apart from the cycle in euler_solver.cpp.
+#include "euler/euler_solver.hpp"
+
+namespace si::euler {
+
+double EulerSolver::total_mass(int m) const {
+  double s = 0;
+  for (std::size_t c = 0; c < nc_; ++c) s += mass_[m][c];
+  return s;
+}
+
+double EulerSolver::kinetic_energy() const {
+  double s = 0;
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        s += 0.5 * nmass_[nd] *
+             (u_[0][nd] * u_[0][nd] + u_[1][nd] * u_[1][nd] + u_[2][nd] * u_[2][nd]);
+      }
+  return s;
+}
+
+double EulerSolver::internal_energy() const {
+  double s = 0;
+  for (int k = lo_[2]; k < hi_[2]; ++k)
+    for (int j = lo_[1]; j < hi_[1]; ++j)
+      for (int i = lo_[0]; i < hi_[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        for (int m : massive_) s += ener_[m][c];
+      }
+  return s;
+}
+
+std::array<double, 3> EulerSolver::momentum() const {
+  std::array<double, 3> s{0, 0, 0};
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j)
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        for (int d = 0; d < 3; ++d) s[d] += nmass_[nd] * u_[d][nd];
+      }
+  return s;
+}
+
+} // namespace si::euler
