@@ -523,12 +523,7 @@ struct CoupledRunner {
     S.set("end.momentum_toward_target_fraction", mv0 > 0 ? p_toward / mv0 : 0.0);
     S.set("eroded_elements", static_cast<long long>(eroded));
     S.set("time.end_s", stepper->time());
-    S.set("cycles", static_cast<long long>(stepper->cycle()));
-    S.set("run_time_s", r.wall_s);
-    S.set("threads", static_cast<long long>(omp_get_max_threads()));
-    S.set("throughput.cell_cycles_per_s", r.cell_cycles_per_s);
-    S.set("grid.cells", fmt::format("{} x {} x {}", grid.cells[0], grid.cells[1], grid.cells[2]));
-    S.set("grid.cell_size_m", grid.spacing[0]);
+    set_run_stats(S, r, static_cast<long long>(stepper->cycle()), grid);
     S.set("shell.elements", static_cast<long long>(shell->num_elements()));
     S.set("coupling.points", static_cast<long long>(stepper->coupling().num_points()));
     S.set("coupling.points_per_edge",

@@ -283,12 +283,7 @@ struct Runner {
     S.set("penetrated", false);
     S.set("time.end_s", solver->time() - t_shift);
     S.set("time.shift_s", t_shift);
-    S.set("cycles", static_cast<long long>(solver->cycle()));
-    S.set("run_time_s", r.wall_s);
-    S.set("threads", static_cast<long long>(omp_get_max_threads()));
-    S.set("throughput.cell_cycles_per_s", r.cell_cycles_per_s);
-    S.set("grid.cells", fmt::format("{} x {} x {}", g.cells[0], g.cells[1], g.cells[2]));
-    S.set("grid.cell_size_m", g.spacing[0]);
+    set_run_stats(S, r, static_cast<long long>(solver->cycle()), g);
     S.set("grid.symmetry_factor", model.symmetry_factor);
     S.set("grid.bytes_per_cell",
           static_cast<double>(solver->memory_bytes()) / static_cast<double>(g.num_cells()));

@@ -13,7 +13,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fmt/core.h>
 #include <memory>
+#include <omp.h>
 #include <string>
 #include <system_error>
 
@@ -26,6 +28,16 @@ inline void prepare_run_dir(const Case& c, const std::filesystem::path& out_dir)
   if (!std::filesystem::is_directory(out_dir))
     throw io::FileError("cannot create run folder " + out_dir.string() + ": " + ec.message());
   io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
+}
+
+/// The summary entries both loops share: cycles, wall time, threads, throughput and the grid.
+inline void set_run_stats(Summary& S, const RunResult& r, long long cycles, const GridSpec& g) {
+  S.set("cycles", cycles);
+  S.set("run_time_s", r.wall_s);
+  S.set("threads", static_cast<long long>(omp_get_max_threads()));
+  S.set("throughput.cell_cycles_per_s", r.cell_cycles_per_s);
+  S.set("grid.cells", fmt::format("{} x {} x {}", g.cells[0], g.cells[1], g.cells[2]));
+  S.set("grid.cell_size_m", g.spacing[0]);
 }
 
 /// The summary's status of a run that ended without a SolverError.

@@ -18,14 +18,9 @@ using detail::quote;
 using detail::TableReader;
 
 std::string_view to_string(TargetKind k) {
-  switch (k) {
-  case TargetKind::rigid_plate:
-    return "rigid_plate";
-  case TargetKind::half_ring:
-    return "half_ring";
-  default:
-    return "plate";
-  }
+  return k == TargetKind::rigid_plate ? "rigid_plate"
+         : k == TargetKind::half_ring ? "half_ring"
+                                      : "plate";
 }
 std::string_view to_string(BoundaryKind k) {
   return k == BoundaryKind::springs ? "springs" : "fixed";
@@ -34,14 +29,7 @@ std::string_view to_string(ImpactLocation k) {
   return k == ImpactLocation::side ? "side" : "center";
 }
 std::string_view to_string(Symmetry k) {
-  switch (k) {
-  case Symmetry::half:
-    return "half";
-  case Symmetry::quarter:
-    return "quarter";
-  default:
-    return "none";
-  }
+  return k == Symmetry::half ? "half" : k == Symmetry::quarter ? "quarter" : "none";
 }
 
 std::filesystem::path material_path(const std::string& material,

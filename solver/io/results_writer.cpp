@@ -6,6 +6,8 @@
 #include <chrono>
 #include <fmt/core.h>
 #include <system_error>
+#include <tuple>
+#include <utility>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
@@ -35,6 +37,20 @@ void configure(vtkXMLWriter& w, bool compress) {
 std::string serialise(vtkXMLWriter& w, const std::string& what) {
   if (w.Write() != 1) throw WriteError("cannot serialise " + what + " (VTK XML writer failed)");
   return w.GetOutputString();
+}
+
+/// Builds a piece (`make`), serialises it with a `Writer` and writes it atomically to `file`:
+/// its size in bytes and the seconds it took.
+template <class Writer, class Make>
+std::pair<std::size_t, double> write_piece(Make&& make, const fs::path& file, bool compress) {
+  const auto t0 = Clock::now();
+  auto data = make();
+  vtkNew<Writer> w;
+  configure(*w, compress);
+  w->SetInputData(data);
+  const std::string bytes = serialise(*w, file.string());
+  write_file_atomic(file, bytes);
+  return {bytes.size(), std::chrono::duration<double>(Clock::now() - t0).count()};
 }
 
 } // namespace
@@ -74,29 +90,17 @@ FrameWriteStats ResultWriter::write_frame(const Frame& frame) {
   const std::string index = fmt::format("{:04d}", frames_);
   std::vector<PvdEntry> added;
   if (frame.shell) {
-    const auto t0 = Clock::now();
     const std::string file = "shell_" + index + ".vtu";
-    auto data = shell_to_vtk(*frame.shell, frame.time, frame.cycle);
-    vtkNew<vtkXMLUnstructuredGridWriter> w;
-    configure(*w, options_.compress);
-    w->SetInputData(data);
-    const std::string bytes = serialise(*w, (dir_ / file).string());
-    write_file_atomic(dir_ / file, bytes);
-    stats.shell_bytes = bytes.size();
-    stats.shell_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::tie(stats.shell_bytes, stats.shell_seconds) = write_piece<vtkXMLUnstructuredGridWriter>(
+        [&] { return shell_to_vtk(*frame.shell, frame.time, frame.cycle); }, dir_ / file,
+        options_.compress);
     added.push_back({frame.time, 0, "shell", file});
   }
   if (frame.grid) {
-    const auto t0 = Clock::now();
     const std::string file = "euler_" + index + ".vti";
-    auto data = grid_to_vtk(*frame.grid, frame.time, frame.cycle);
-    vtkNew<vtkXMLImageDataWriter> w;
-    configure(*w, options_.compress);
-    w->SetInputData(data);
-    const std::string bytes = serialise(*w, (dir_ / file).string());
-    write_file_atomic(dir_ / file, bytes);
-    stats.grid_bytes = bytes.size();
-    stats.grid_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::tie(stats.grid_bytes, stats.grid_seconds) = write_piece<vtkXMLImageDataWriter>(
+        [&] { return grid_to_vtk(*frame.grid, frame.time, frame.cycle); }, dir_ / file,
+        options_.compress);
     added.push_back({frame.time, 1, "euler", file});
   }
   // Times are written in the shortest form that reads back exactly. The collection is rewritten

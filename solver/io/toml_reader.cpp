@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace si::io::detail {
 
@@ -132,28 +133,19 @@ std::string format_double(double v) {
 }
 
 std::string type_name(const toml::node& node) {
-  switch (node.type()) {
-  case toml::node_type::table:
-    return "table";
-  case toml::node_type::array:
-    return "array";
-  case toml::node_type::string:
-    return "string";
-  case toml::node_type::integer:
-    return "integer";
-  case toml::node_type::floating_point:
-    return "float";
-  case toml::node_type::boolean:
-    return "boolean";
-  case toml::node_type::date:
-    return "date";
-  case toml::node_type::time:
-    return "time";
-  case toml::node_type::date_time:
-    return "date-time";
-  default:
-    return "nothing";
-  }
+  static constexpr std::pair<toml::node_type, const char*> kNames[] = {
+      {toml::node_type::table, "table"},
+      {toml::node_type::array, "array"},
+      {toml::node_type::string, "string"},
+      {toml::node_type::integer, "integer"},
+      {toml::node_type::floating_point, "float"},
+      {toml::node_type::boolean, "boolean"},
+      {toml::node_type::date, "date"},
+      {toml::node_type::time, "time"},
+      {toml::node_type::date_time, "date-time"}};
+  for (const auto& [type, name] : kNames)
+    if (node.type() == type) return name;
+  return "nothing";
 }
 
 std::string describe_value(const toml::node& node) {

@@ -358,31 +358,26 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
     const double gabs = std::abs(g);
     const double shear_term = inter * (gsc * g) * (gsc * g); // FS = +1 only
 
-    // Fibre (a): mode by the sign of e11; driver r = E|e| / X (+ shear term for FS = +1). The
-    // damage law is evaluated only when r exceeds its history (and the elastic threshold):
-    // unloading, reloading below the maximum and small strains cost no exp/log.
-    const bool ta = e1 >= 0.0;
-    const Fabric58Mode& ma = ta ? at : ac;
-    double& ka = ta ? kat[i] : kac[i];
-    double& wa_act = ta ? wat[i] : wac[i];
-    const double ra_lin = ma.e_over_x * e1;
-    const double ra = std::sqrt(ra_lin * ra_lin + shear_term);
-    if (ra > ka) {
-      if (ra > ma.r_lo) wa_act = std::max(wa_act, 1.0 - intact(ma, ra, bd));
-      ka = ra;
-    }
-
-    // Matrix (b), same form.
-    const bool tb = e2 >= 0.0;
-    const Fabric58Mode& mb = tb ? bt : bc;
-    double& kb = tb ? kbt[i] : kbc[i];
-    double& wb_act = tb ? wbt[i] : wbc[i];
-    const double rb_lin = mb.e_over_x * e2;
-    const double rb = std::sqrt(rb_lin * rb_lin + shear_term);
-    if (rb > kb) {
-      if (rb > mb.r_lo) wb_act = std::max(wb_act, 1.0 - intact(mb, rb, bd));
-      kb = rb;
-    }
+    // Fibre (a) and matrix (b): mode by the sign of the strain; driver r = E|e| / X (+ shear
+    // term for FS = +1). The damage law is evaluated only when r exceeds its history (and the
+    // elastic threshold): unloading, reloading below the maximum and small strains cost no
+    // exp/log. Returns the active sign's damage.
+    auto direction = [&](double e, const Fabric58Mode& mt, const Fabric58Mode& mc, double& kt,
+                         double& kc, double& wt, double& wc) -> double {
+      const bool t = e >= 0.0;
+      const Fabric58Mode& m = t ? mt : mc;
+      double& k = t ? kt : kc;
+      double& w = t ? wt : wc;
+      const double r_lin = m.e_over_x * e;
+      const double r = std::sqrt(r_lin * r_lin + shear_term);
+      if (r > k) {
+        if (r > m.r_lo) w = std::max(w, 1.0 - intact(m, r, bd));
+        k = r;
+      }
+      return w;
+    };
+    const double wa_act = direction(e1, at, ac, kat[i], kac[i], wat[i], wac[i]);
+    const double wb_act = direction(e2, bt, bc, kbt[i], kbc[i], wbt[i], wbc[i]);
 
     // Shear: one damage curve to (GMS, SC) with its softening branch and the SLIMS floor, or
     // (two-part) the curve to (gamma1, tau1), linear to (GMS, SC), then SLIMS x SC.
