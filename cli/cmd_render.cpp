@@ -49,18 +49,39 @@ std::optional<std::pair<double, double>> parse_range(const std::string& text) {
   return std::pair{lo, hi};
 }
 
+struct RenderOptions {
+  std::string run_dir, field, view = "iso", size = "1600x1200", output, sequence, range;
+  double deform_scale = 1.0;
+  int frame = -1;
+  double time = -1;
+  int component = -1;
+  bool no_gelatin = false, show_eroded = false;
+};
+
+/// The frames to draw: all (--sequence), the nearest to --time, --frame, or the last.
+std::vector<std::size_t> selected_frames(const io::ResultReader& reader, const RenderOptions& o) {
+  const std::size_t n = reader.frames().size();
+  std::vector<std::size_t> which;
+  if (!o.sequence.empty()) {
+    for (std::size_t i = 0; i < n; ++i) which.push_back(i);
+  } else if (o.time >= 0) {
+    which.push_back(reader.nearest(o.time));
+  } else if (o.frame >= 0) {
+    if (static_cast<std::size_t>(o.frame) >= n)
+      throw InputError(
+          "", 0, "--frame",
+          fmt::format("{} is out of range: the run has {} frames (0..{})", o.frame, n, n - 1));
+    which.push_back(static_cast<std::size_t>(o.frame));
+  } else {
+    which.push_back(n - 1);
+  }
+  return which;
+}
+
 } // namespace
 
 void add_render_command(CLI::App& app) {
-  struct Options {
-    std::string run_dir, field, view = "iso", size = "1600x1200", output, sequence, range;
-    double deform_scale = 1.0;
-    int frame = -1;
-    double time = -1;
-    int component = -1;
-    bool no_gelatin = false, show_eroded = false;
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<RenderOptions>();
   auto* cmd = app.add_subcommand("render", "PNG of a result frame: fringe on the deformed target, "
                                            "gelatin surface, colour bar; no display needed");
   cmd->add_option("RUN_DIR", opt->run_dir, "result folder of a run (holds results.pvd)")
@@ -97,21 +118,7 @@ void add_render_command(CLI::App& app) {
     const auto [w, h] = parse_image_size(opt->size);
     const io::RunInfo info = io::read_run_info(run);
 
-    std::vector<std::size_t> which;
-    if (!opt->sequence.empty()) {
-      for (std::size_t i = 0; i < reader.frames().size(); ++i) which.push_back(i);
-    } else if (opt->time >= 0) {
-      which.push_back(reader.nearest(opt->time));
-    } else if (opt->frame >= 0) {
-      if (static_cast<std::size_t>(opt->frame) >= reader.frames().size())
-        throw InputError("", 0, "--frame",
-                         fmt::format("{} is out of range: the run has {} frames (0..{})",
-                                     opt->frame, reader.frames().size(),
-                                     reader.frames().size() - 1));
-      which.push_back(static_cast<std::size_t>(opt->frame));
-    } else {
-      which.push_back(reader.frames().size() - 1);
-    }
+    const std::vector<std::size_t> which = selected_frames(reader, *opt);
 
     render::SceneOptions scene;
     scene.view = opt->view == "front"     ? render::View::front
