@@ -108,12 +108,6 @@ void precut_hole(shell::ShellSolver& s, const std::array<double, 2>& aim, double
   }
 }
 
-struct Cols {
-  std::size_t t, cyc, dt, f, fz, imp, eke, eie, ehg, ebnd, ske, sie, shg, ser, sspr, ecpl, etot,
-      eerr, ero, mbeyond, fbeyond, act, pen, rnear, rfar, rmid, redge, ptoward, vres, fthrough,
-      fleak;
-};
-
 struct CoupledRunner {
   const Case& cs;
   RunObserver& obs;
@@ -124,7 +118,6 @@ struct CoupledRunner {
   std::unique_ptr<shell::ShellSolver> shell;
   std::unique_ptr<coupling::CoupledStepper> stepper;
   History hist;
-  Cols col{};
   int probe_near = -1, probe_far = -1, probe_mid = -1;
   double mass0 = 0, e0 = 0, impulse = 0, peak_force = 0, t_first = -1, t_last = -1;
   double mass_beyond = 0;
@@ -203,43 +196,7 @@ struct CoupledRunner {
     copt.damping_ratio = c.coupling.damping_ratio;
     copt.points_per_edge = c.coupling.points_per_edge;
     stepper = std::make_unique<coupling::CoupledStepper>(*euler, *shell, copt);
-    add_columns();
     record();
-  }
-
-  void add_columns() {
-    auto& h = hist;
-    col.t = h.add_column("time", "s");
-    col.cyc = h.add_column("cycle", "1");
-    col.dt = h.add_column("dt", "s");
-    col.f = h.add_column("contact_force", "N");
-    col.fz = h.add_column("contact_force_z", "N");
-    col.imp = h.add_column("impulse", "N s");
-    col.eke = h.add_column("energy_euler_kinetic", "J");
-    col.eie = h.add_column("energy_euler_internal", "J");
-    col.ehg = h.add_column("energy_euler_hourglass", "J");
-    col.ebnd = h.add_column("energy_euler_boundary", "J");
-    col.ske = h.add_column("energy_shell_kinetic", "J");
-    col.sie = h.add_column("energy_shell_internal", "J");
-    col.shg = h.add_column("energy_shell_hourglass", "J");
-    col.ser = h.add_column("energy_shell_eroded", "J");
-    col.sspr = h.add_column("energy_shell_spring_damping", "J");
-    col.ecpl = h.add_column("energy_coupling", "J");
-    col.etot = h.add_column("energy_total", "J");
-    col.eerr = h.add_column("energy_error_rel", "1");
-    col.ero = h.add_column("eroded_elements", "1");
-    col.mbeyond = h.add_column("mass_beyond_back_face", "kg");
-    col.fbeyond = h.add_column("mass_beyond_fraction", "1");
-    col.act = h.add_column("coupling_active_points", "1");
-    col.pen = h.add_column("coupling_max_penetration", "m");
-    col.rnear = h.add_column("reaction_probe_near", "N");
-    col.rfar = h.add_column("reaction_probe_far", "N");
-    col.rmid = h.add_column("reaction_probe_edge_middle", "N");
-    col.redge = h.add_column("reaction_edge_all", "N");
-    col.ptoward = h.add_column("gelatin_momentum_toward_target", "N s");
-    col.vres = h.add_column("residual_velocity", "m/s");
-    col.fthrough = h.add_column("mass_through_fraction", "1");
-    col.fleak = h.add_column("mass_leaked_fraction", "1");
   }
 
   /// Height of the back-face reference per grid column: the z of the element whose centroid is
@@ -393,37 +350,42 @@ struct CoupledRunner {
                         en.external_work + ecpl;
     double redge = 0;
     for (std::size_t n = 0; n < shell->num_nodes(); ++n) redge += shell->reaction_[3 * n + 2];
-    hist.append({stepper->time(),
-                 static_cast<double>(stepper->cycle()),
-                 dt,
-                 f,
-                 -cf[2],
-                 impulse,
-                 e.kinetic_energy(),
-                 e.internal_energy(),
-                 T.hourglass_work_J,
-                 T.boundary_energy_J,
-                 en.kinetic,
-                 en.internal,
-                 en.hourglass,
-                 en.eroded,
-                 en.spring + en.damping,
-                 ecpl,
-                 etot,
-                 (etot - e0) / e0,
-                 static_cast<double>(shell->eroded_count()),
-                 mass_beyond,
-                 mass_beyond / mass0,
-                 static_cast<double>(stepper->coupling().active_points()),
-                 stepper->coupling().max_penetration(),
-                 node_reaction(probe_near),
-                 node_reaction(probe_far),
-                 node_reaction(probe_mid),
-                 redge,
-                 p_toward,
-                 residual_velocity(),
-                 mass_through / mass0,
-                 g.leaked_kg / mass0});
+    // One history row: each column's name and unit beside its value (the first row makes the
+    // columns).
+    append_row(hist, {
+                         {"time", "s", stepper->time()},
+                         {"cycle", "1", static_cast<double>(stepper->cycle())},
+                         {"dt", "s", dt},
+                         {"contact_force", "N", f},
+                         {"contact_force_z", "N", -cf[2]},
+                         {"impulse", "N s", impulse},
+                         {"energy_euler_kinetic", "J", e.kinetic_energy()},
+                         {"energy_euler_internal", "J", e.internal_energy()},
+                         {"energy_euler_hourglass", "J", T.hourglass_work_J},
+                         {"energy_euler_boundary", "J", T.boundary_energy_J},
+                         {"energy_shell_kinetic", "J", en.kinetic},
+                         {"energy_shell_internal", "J", en.internal},
+                         {"energy_shell_hourglass", "J", en.hourglass},
+                         {"energy_shell_eroded", "J", en.eroded},
+                         {"energy_shell_spring_damping", "J", en.spring + en.damping},
+                         {"energy_coupling", "J", ecpl},
+                         {"energy_total", "J", etot},
+                         {"energy_error_rel", "1", (etot - e0) / e0},
+                         {"eroded_elements", "1", static_cast<double>(shell->eroded_count())},
+                         {"mass_beyond_back_face", "kg", mass_beyond},
+                         {"mass_beyond_fraction", "1", mass_beyond / mass0},
+                         {"coupling_active_points", "1",
+                          static_cast<double>(stepper->coupling().active_points())},
+                         {"coupling_max_penetration", "m", stepper->coupling().max_penetration()},
+                         {"reaction_probe_near", "N", node_reaction(probe_near)},
+                         {"reaction_probe_far", "N", node_reaction(probe_far)},
+                         {"reaction_probe_edge_middle", "N", node_reaction(probe_mid)},
+                         {"reaction_edge_all", "N", redge},
+                         {"gelatin_momentum_toward_target", "N s", p_toward},
+                         {"residual_velocity", "m/s", residual_velocity()},
+                         {"mass_through_fraction", "1", mass_through / mass0},
+                         {"mass_leaked_fraction", "1", g.leaked_kg / mass0},
+                     });
     leak_max = std::max(leak_max, g.leaked_kg / mass0);
   }
 

@@ -14,10 +14,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fmt/core.h>
+#include <initializer_list>
 #include <memory>
 #include <omp.h>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace si::driver {
 
@@ -38,6 +40,23 @@ inline void set_run_stats(Summary& S, const RunResult& r, long long cycles, cons
   S.set("throughput.cell_cycles_per_s", r.cell_cycles_per_s);
   S.set("grid.cells", fmt::format("{} x {} x {}", g.cells[0], g.cells[1], g.cells[2]));
   S.set("grid.cell_size_m", g.spacing[0]);
+}
+
+/// One history value: its column's name and unit, beside the value.
+struct HistoryValue {
+  const char* name;
+  const char* unit;
+  double value;
+};
+
+/// Appends a row; the first row (on an empty history) makes the columns, in its order.
+inline void append_row(History& h, std::initializer_list<HistoryValue> row) {
+  if (h.columns().empty())
+    for (const auto& c : row) h.add_column(c.name, c.unit);
+  std::vector<double> v;
+  v.reserve(row.size());
+  for (const auto& c : row) v.push_back(c.value);
+  h.append(v);
 }
 
 /// The summary's status of a run that ended without a SolverError.
