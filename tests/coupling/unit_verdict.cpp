@@ -9,6 +9,7 @@
 #include "shell/shell_solver.hpp"
 #include "support_tiny_case.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <string>
 #include <variant>
@@ -79,6 +80,13 @@ TEST(Verdict, IntactThickPlateIsNotPenetrated) {
   EXPECT_EQ(num(S, "eroded_elements"), 0.0);
   EXPECT_EQ(num(S, "hole.area_m2"), 0.0);
   EXPECT_LT(num(S, "penetration.mass_through_fraction"), 0.01); // leakage through the penalty
+  // The leak measure (more than two cells behind an intact element) is recorded and small here.
+  const double leak = num(S, "penetration.leaked_fraction_max");
+  EXPECT_GE(leak, 0.0);
+  EXPECT_LT(leak, 0.01);
+  const auto* col = r.history.find("mass_leaked_fraction");
+  ASSERT_NE(col, nullptr);
+  EXPECT_EQ(*std::max_element(col->values.begin(), col->values.end()), leak);
 }
 
 TEST(Verdict, MomentumRuleEndsBetweenTheMinimumAndTheCap) {
