@@ -2,12 +2,11 @@
 
 #include "core/error.hpp"
 #include "euler/eos.hpp"
+#include "io/history_io.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
-#include <fstream>
-#include <sstream>
 
 namespace si::driver {
 
@@ -25,21 +24,16 @@ struct Eval {
 
 std::vector<CalibrationTarget> read_calibration_targets(const std::filesystem::path& csv,
                                                         double porosity, double plateau) {
-  std::ifstream in(csv);
-  if (!in) throw InputError(csv.string(), 0, "", "cannot read the targets file");
-  std::string line;
-  std::getline(in, line);
+  const History ref = io::read_history_csv(csv); // InputError with file and line
+  const char* names[3] = {"V0_m_s", "porosity", "P_N_peak"};
+  const HistoryColumn* col[3];
+  for (int k = 0; k < 3; ++k)
+    if (!(col[k] = ref.find(names[k])))
+      throw InputError(csv.string(), 1, names[k], "expected wilbeck-theory.csv columns");
   std::vector<CalibrationTarget> t;
-  int ln = 1;
-  while (std::getline(in, line)) {
-    ++ln;
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<double> v;
-    while (std::getline(ss, cell, ',')) v.push_back(std::atof(cell.c_str()));
-    if (v.size() < 6) throw InputError(csv.string(), ln, "", "expected wilbeck-theory.csv columns");
-    if (std::abs(v[1] - porosity) < 1e-9) t.push_back({v[0], v[5], plateau});
-  }
+  for (std::size_t i = 0; i < ref.rows(); ++i)
+    if (std::abs(col[1]->values[i] - porosity) < 1e-9)
+      t.push_back({col[0]->values[i], col[2]->values[i], plateau});
   if (t.empty()) throw InputError(csv.string(), 0, "porosity", "no row with that porosity");
   return t;
 }
