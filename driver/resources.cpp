@@ -46,17 +46,19 @@ ResourceEstimate estimate_resources(const Case& c) {
   const auto [shells, area] = shell_count(c.target);
   e.shells = shells;
   if (shells > 0) {
-    const double h = c.euler.cell_size_m;
-    const double npe = std::max(2.0, std::ceil(2.0 * std::sqrt(area) / h - 1e-9));
+    const double npe =
+        coupling::coupling_points_per_edge(c.coupling.points_per_edge, area, c.euler.cell_size_m);
     e.coupling_points =
         static_cast<std::uint64_t>(std::min(1e18, static_cast<double>(shells) * npe * npe));
   }
   if (c.output.frames && c.run.output_interval_s > 0) {
-    // The momentum rule may run to 6 l / V0; otherwise the end time.
-    const double t_end =
-        c.run.end_rule == EndRule::momentum && c.projectile.velocity_m_s > 0
-            ? std::max(c.run.end_time_s, 6.0 * c.projectile.length_m / c.projectile.velocity_m_s)
-            : c.run.end_time_s;
+    // Coupled runs under the momentum rule end by kEndMaxTransits l / V0 at the latest (the
+    // case's end time does not apply); everything else at the end time.
+    const bool momentum = c.target.kind != TargetKind::rigid_plate &&
+                          c.run.end_rule == EndRule::momentum && c.projectile.velocity_m_s > 0;
+    const double t_end = momentum
+                             ? kEndMaxTransits * c.projectile.length_m / c.projectile.velocity_m_s
+                             : c.run.end_time_s;
     e.frames = static_cast<std::uint64_t>(std::ceil(t_end / c.run.output_interval_s)) + 1;
   }
   const double cells = static_cast<double>(e.cells), sh = static_cast<double>(e.shells);

@@ -30,6 +30,12 @@ double quad_area(const shell::ShellSolver& s, std::size_t e) {
 
 } // namespace
 
+int coupling_points_per_edge(int requested, double mean_element_area_m2, double cell_m) {
+  if (requested > 0) return requested;
+  return std::max(
+      2, static_cast<int>(std::ceil(2.0 * std::sqrt(mean_element_area_m2) / cell_m - 1e-9)));
+}
+
 PenaltyCoupling::PenaltyCoupling(const shell::ShellSolver& shell, const euler::EulerSolver& euler,
                                  const CouplingOptions& options)
     : opt_(options) {
@@ -55,9 +61,7 @@ PenaltyCoupling::PenaltyCoupling(const shell::ShellSolver& shell, const euler::E
   double amean = 0;
   for (std::size_t e = 0; e < ne; ++e) amean += quad_area(shell, e);
   amean /= static_cast<double>(ne);
-  npe_ = opt_.points_per_edge > 0
-             ? opt_.points_per_edge
-             : std::max(2, static_cast<int>(std::ceil(2.0 * std::sqrt(amean) / h_ - 1e-9)));
+  npe_ = coupling_points_per_edge(opt_.points_per_edge, amean, h_);
   const std::size_t np = ne * static_cast<std::size_t>(npe_ * npe_);
   pe_.reserve(np), pxi_.reserve(np), peta_.reserve(np), parea_.reserve(np);
   for (std::size_t e = 0; e < ne; ++e) {

@@ -45,6 +45,11 @@ struct CouplingOptions {
   double shell_dt_fixed_s = 0.0;
 };
 
+/// Points per element edge: `requested` when > 0, else max(2, ceil(2 sqrt(mean_area) / h)) so
+/// points are at most half a cell apart (CouplingOptions::points_per_edge). One rule for the
+/// coupling and the driver's resource estimate.
+int coupling_points_per_edge(int requested, double mean_element_area_m2, double cell_m);
+
 /// Running totals of the coupling (SI).
 struct CouplingTotals {
   std::array<double, 3> impulse_on_shell_N_s{0, 0, 0}; ///< sum of impulses handed to the shell
