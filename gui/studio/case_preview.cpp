@@ -4,20 +4,17 @@
 #include "driver/run_case.hpp"
 #include "meshing/targets.hpp"
 
-#include <cmath>
-
 namespace si::studio {
 
 si::Frame case_preview(const si::Case& c) {
   si::Frame f;
-  // The grid the run will use (the driver's own sizing), with the projectile marked by its
-  // cells' centres: a preview, not the run's sub-sampled volume fractions.
+  // The grid the run will use (the driver's own sizing) and the projectile in it as the run
+  // places it (analytic 4^3 sub-sampling of the cylinder, not the Gmsh mesh).
   const bool rigid = c.target.kind == si::TargetKind::rigid_plate;
   const si::GridSpec g =
       rigid ? si::driver::make_rigid_plate_model(c).grid : si::driver::coupled_grid(c);
-  const double nose = rigid ? si::driver::clear_standoff_m(c) : c.projectile.standoff_m;
-  const double ax = rigid ? 0.0 : c.projectile.aim_point_m[0];
-  const double ay = rigid ? 0.0 : c.projectile.aim_point_m[1];
+  si::Case placed = c;
+  if (rigid) placed.projectile.standoff_m = si::driver::clear_standoff_m(c);
   if (!rigid) {
     const si::ShellMesh m = si::meshing::make_target(c.target);
     si::ShellFrame s;
@@ -32,19 +29,8 @@ si::Frame case_preview(const si::Case& c) {
   gf.cells = g.cells;
   gf.origin = g.origin;
   gf.spacing = g.spacing;
-  const double r = 0.5 * c.projectile.diameter_m, h = g.spacing[0];
-  si::FieldArray vf{"vf_gelatin", "1", 1, {}};
-  vf.values.reserve(g.num_cells());
-  for (int k = 0; k < g.cells[2]; ++k)
-    for (int j = 0; j < g.cells[1]; ++j)
-      for (int i = 0; i < g.cells[0]; ++i) {
-        const double x = g.origin[0] + (i + 0.5) * h, y = g.origin[1] + (j + 0.5) * h;
-        const double z = g.origin[2] + (k + 0.5) * h;
-        const bool in =
-            std::hypot(x - ax, y - ay) < r && z > nose && z < nose + c.projectile.length_m;
-        vf.values.push_back(in ? 1.0 : 0.0);
-      }
-  gf.cell_fields.push_back(std::move(vf));
+  gf.cell_fields.push_back(
+      {"vf_gelatin", "1", 1, si::driver::projectile_fractions(placed, g, false)});
   f.grid = std::move(gf);
   return f;
 }
