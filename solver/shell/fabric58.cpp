@@ -316,8 +316,8 @@ Fabric58Model prepare_fabric58(const Fabric58& card) {
 }
 
 void Fabric58State::resize(std::size_t n) {
-  for (auto* v : {&wa, &wb, &ws, &eps_eff, &eps_nl, &wa_t, &wa_c, &wb_t, &wb_c, &ka_t, &ka_c, &kb_t,
-                  &kb_c, &ks})
+  for (auto* v :
+       {&wa, &wb, &ws, &eps_eff, &wa_t, &wa_c, &wb_t, &wb_c, &ka_t, &ka_c, &kb_t, &kb_c, &ks})
     v->assign(n, 0.0);
   band.assign(n, 1.0);
   failed.assign(n, 0);
@@ -350,7 +350,8 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
   double* eeff = state.eps_eff.data() + first;
   std::uint8_t* failed = state.failed.data() + first;
   const double* band = state.band.data() + first;
-  const double* enl = state.eps_nl.data() + first;
+  // Read only under nonlocal erosion (the array is empty otherwise).
+  const double* enl = md.nonlocal ? state.eps_nl.data() + first : nullptr;
 
   for (std::size_t i = 0; i < count; ++i) {
     const double bd = band[i];
@@ -398,7 +399,7 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
     const double inv_d = 1.0 / (1.0 - da * db * nn);
 
     double eps_e = 0.0;
-    const bool fails = erosion_met(md, e1, e2, g, bd, enl[i], eps_e);
+    const bool fails = erosion_met(md, e1, e2, g, bd, enl ? enl[i] : 0.0, eps_e);
     const std::uint8_t f = static_cast<std::uint8_t>(failed[i] | fails);
     const double alive = f ? 0.0 : 1.0; // failed points carry no stress, forever
 

@@ -92,7 +92,8 @@ struct Fabric58State {
   std::vector<double> wa, wb, ws; ///< damage in a, b and shear, 0..1 (a, b: max over signs)
   std::vector<double> eps_eff;    ///< the point's effective strain (sqrt(2/3 e':e'))
   /// Nonlocal erosion: the effective strain averaged over the neighbourhood, from the previous
-  /// step (filled by the owner; unused otherwise).
+  /// step (sized and filled by the owner when Fabric58Model::nonlocal; empty otherwise, and not
+  /// sized by resize()).
   std::vector<double> eps_nl;
   std::vector<std::uint8_t> failed;           ///< 1 = point failed (erosion criterion met)
   std::vector<double> wa_t, wa_c, wb_t, wb_c; ///< damage per sign (tension / compression)

@@ -21,6 +21,7 @@ void ShellSolver::init_points(const std::vector<double>& size0) {
     throw InputError("", 0, "target.resolved.regularization",
                      "nonlocal erosion replaces the crack band: set regularization = \"none\"");
   nonlocal_ = nonlocal_weights(quads_, x0_, y0_, z0_, options_.nonlocal_radius_m);
+  fabric_state_.eps_nl.assign(np, 0.0);
   fabric_model_.nonlocal = true;
 }
 

@@ -546,7 +546,8 @@ TEST(Fabric58, NonlocalErosionComparesTheAveragedStrain) {
   md.nonlocal = true;
   const double lim = 0.05 * std::sqrt(3.0) / 2; // uniaxial strain at which eps_eff = ERODS
   Fabric58State st = fresh();
-  st.eps_nl[0] = 0.9 * 0.05; // the neighbourhood is below ERODS ...
+  st.eps_nl.assign(st.wa.size(), 0.0); // the owner sizes it under nonlocal erosion
+  st.eps_nl[0] = 0.9 * 0.05;           // the neighbourhood is below ERODS ...
   update(md, st, {1.2 * lim, 0.0, 0.0});
   EXPECT_EQ(st.failed[0], 0); // ... so the point, above it alone, holds
   EXPECT_GT(st.eps_eff[0], 0.05);
