@@ -273,12 +273,13 @@ struct CoupledRunner {
         for (int i = 0; i < nx; ++i) {
           const double mc = m[grid.index(i, j, k)];
           if (mc == 0) continue;
-          const double z = zs[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j];
-          const double p = -mc * cell_uz(i, j, k); // toward the target (-z) positive
-          if (std::isfinite(z) && zc < z - off) g.beyond_kg += mc, g.beyond_p += p;
-          const std::size_t col_ix = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
-          if (std::isfinite(z) && zc < z - off - h && intact[col_ix]) g.leaked_kg += mc;
-          if (std::isfinite(z) && zc < z - off && p > 0)
+          const std::size_t col = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+          const double z = zs[col];
+          const double p = -mc * cell_uz(i, j, k);              // toward the target (-z) positive
+          const bool beyond = std::isfinite(z) && zc < z - off; // NaN: no element covers it
+          if (beyond) g.beyond_kg += mc, g.beyond_p += p;
+          if (beyond && zc < z - off - h && intact[col]) g.leaked_kg += mc;
+          if (beyond && p > 0)
             g.through_kg += mc, g.through_p += p;
           else if (p > 0)
             g.toward_p += p;
