@@ -28,6 +28,72 @@ double quad_area(const shell::ShellSolver& s, std::size_t e) {
   return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
 }
 
+/// Position and velocity of the coupling point at (xi, eta) of element `q`, the shell taken back
+/// by `lag_s` (x - lag v, exact for the central difference), the element's unit normal (from the
+/// diagonals; the counter-clockwise order gives +z on the plate) and the shape functions N.
+/// False for a degenerate element (no normal).
+bool point_kinematics(const shell::ShellSolver& shell, const std::array<int, 4>& q, double xi,
+                      double eta, double lag_s, double xp[3], double vp[3], double nn[3],
+                      double N[4]) {
+  double X[4][3], V[4][3];
+  for (int a = 0; a < 4; ++a) {
+    const int n = q[a];
+    V[a][0] = shell.vx_[n], V[a][1] = shell.vy_[n], V[a][2] = shell.vz_[n];
+    X[a][0] = shell.nx_[n] - lag_s * V[a][0];
+    X[a][1] = shell.ny_[n] - lag_s * V[a][1];
+    X[a][2] = shell.nz_[n] - lag_s * V[a][2];
+  }
+  shape(xi, eta, N);
+  for (int k = 0; k < 3; ++k) xp[k] = 0, vp[k] = 0;
+  for (int a = 0; a < 4; ++a)
+    for (int k = 0; k < 3; ++k) xp[k] += N[a] * X[a][k], vp[k] += N[a] * V[a][k];
+  const double d1[3] = {X[2][0] - X[0][0], X[2][1] - X[0][1], X[2][2] - X[0][2]};
+  const double d2[3] = {X[3][0] - X[1][0], X[3][1] - X[1][1], X[3][2] - X[1][2]};
+  nn[0] = d1[1] * d2[2] - d1[2] * d2[1];
+  nn[1] = d1[2] * d2[0] - d1[0] * d2[2];
+  nn[2] = d1[0] * d2[1] - d1[1] * d2[0];
+  const double nl = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+  if (!(nl > 0)) return false;
+  for (int k = 0; k < 3; ++k) nn[k] /= nl;
+  return true;
+}
+
+/// Volume fraction of the cell holding point x (0 outside the grid).
+double cell_fraction(const GridSpec& g, std::span<const double> vf, double inv_h, double v0,
+                     const std::array<double, 3>& x) {
+  int ijk[3];
+  for (int d = 0; d < 3; ++d) ijk[d] = static_cast<int>(std::floor((x[d] - g.origin[d]) * inv_h));
+  for (int d = 0; d < 3; ++d)
+    if (ijk[d] < 0 || ijk[d] >= g.cells[d]) return 0.0;
+  return vf[g.index(ijk[0], ijk[1], ijk[2])] / v0;
+}
+
+/// The 8 Euler nodes of cell (ci, cj, ck), their trilinear weights at fractional position
+/// (fx, fy, fz), the fluid mass the point sees (M = sum w_i m_i over nodes heavier than `light`)
+/// and the mass-weighted fluid velocity (not yet divided by M).
+struct Stencil {
+  std::size_t nodes[8];
+  double w[8], M = 0, uf[3] = {0, 0, 0};
+};
+
+Stencil stencil(const euler::EulerSolver& euler, int ci, int cj, int ck, double fx, double fy,
+                double fz, double light) {
+  const auto nmass = euler.node_mass();
+  const auto ux = euler.velocity(0), uy = euler.velocity(1), uz = euler.velocity(2);
+  Stencil st;
+  for (int c = 0; c < 8; ++c) {
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    st.nodes[c] = euler.node_index(ci + di, cj + dj, ck + dk);
+    st.w[c] = (di ? fx : 1 - fx) * (dj ? fy : 1 - fy) * (dk ? fz : 1 - fz);
+    const double mc = nmass[st.nodes[c]];
+    const double wm = mc > light ? st.w[c] * mc : 0.0;
+    st.M += wm;
+    st.uf[0] += wm * ux[st.nodes[c]], st.uf[1] += wm * uy[st.nodes[c]],
+        st.uf[2] += wm * uz[st.nodes[c]];
+  }
+  return st;
+}
+
 } // namespace
 
 int coupling_points_per_edge(int requested, double mean_element_area_m2, double cell_m) {
@@ -89,17 +155,9 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
   const double inv_h = 1.0 / h_, v0 = euler.cell_volume();
   const auto vf = euler.volume(opt_.fluid_material);
   const auto nmass = euler.node_mass();
-  const auto ux = euler.velocity(0), uy = euler.velocity(1), uz = euler.velocity(2);
   const double thr = opt_.vf_threshold;
   // Nodes this light are zeroed by the Euler solver (round-off debris): they get no impulse.
   const double light = 1e-8 * rho0_ * v0;
-  auto cell_vf = [&](double x, double y, double z) {
-    const int i = static_cast<int>(std::floor((x - g.origin[0]) * inv_h));
-    const int j = static_cast<int>(std::floor((y - g.origin[1]) * inv_h));
-    const int k = static_cast<int>(std::floor((z - g.origin[2]) * inv_h));
-    if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) return 0.0;
-    return vf[g.index(i, j, k)] / v0;
-  };
 
   active_ = 0;
   max_d_ = 0;
@@ -115,27 +173,8 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
       continue;
     }
     const auto& q = shell.quads_[e];
-    double X[4][3], V[4][3];
-    for (int a = 0; a < 4; ++a) {
-      const int n = q[a];
-      V[a][0] = shell.vx_[n], V[a][1] = shell.vy_[n], V[a][2] = shell.vz_[n];
-      X[a][0] = shell.nx_[n] - lag_s * V[a][0];
-      X[a][1] = shell.ny_[n] - lag_s * V[a][1];
-      X[a][2] = shell.nz_[n] - lag_s * V[a][2];
-    }
-    double N[4];
-    shape(pxi_[p], peta_[p], N);
-    double xp[3] = {0, 0, 0}, vp[3] = {0, 0, 0};
-    for (int a = 0; a < 4; ++a)
-      for (int k = 0; k < 3; ++k) xp[k] += N[a] * X[a][k], vp[k] += N[a] * V[a][k];
-    // Element normal from the diagonals (the counter-clockwise order gives +z on the plate).
-    const double d1[3] = {X[2][0] - X[0][0], X[2][1] - X[0][1], X[2][2] - X[0][2]};
-    const double d2[3] = {X[3][0] - X[1][0], X[3][1] - X[1][1], X[3][2] - X[1][2]};
-    double nn[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
-                    d1[0] * d2[1] - d1[1] * d2[0]};
-    const double nl = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-    if (!(nl > 0)) continue;
-    for (double& c : nn) c /= nl;
+    double xp[3], vp[3], nn[3], N[4];
+    if (!point_kinematics(shell, q, pxi_[p], peta_[p], lag_s, xp, vp, nn, N)) continue;
 
     // Euler cell holding the point and its trilinear weights.
     const double gx = (xp[0] - g.origin[0]) * inv_h, gy = (xp[1] - g.origin[1]) * inv_h,
@@ -148,8 +187,10 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     }
     // Gelatin on either face: the cells half a cell away along +-n.
     const double hh = 0.5 * h_;
-    const double vfp = cell_vf(xp[0] + hh * nn[0], xp[1] + hh * nn[1], xp[2] + hh * nn[2]);
-    const double vfm = cell_vf(xp[0] - hh * nn[0], xp[1] - hh * nn[1], xp[2] - hh * nn[2]);
+    const double vfp = cell_fraction(g, vf, inv_h, v0,
+                                     {xp[0] + hh * nn[0], xp[1] + hh * nn[1], xp[2] + hh * nn[2]});
+    const double vfm = cell_fraction(g, vf, inv_h, v0,
+                                     {xp[0] - hh * nn[0], xp[1] - hh * nn[1], xp[2] - hh * nn[2]});
     // A contact opens where gelatin fills the cell on the wet side; once open it holds, however
     // thin the film gets, until the gelatin separates (d <= 0). The wet side is fixed by the
     // first contact and kept: a film thinned below the threshold and swept by the rebounding
@@ -162,23 +203,16 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     if (pd_[p] == 0 && (s > 0 ? vfp : vfm) < thr) continue;
     const double m[3] = {s * nn[0], s * nn[1], s * nn[2]}; // towards the fluid
 
-    const double fx = gx - ci, fy = gy - cj, fz = gz - ck;
-    std::size_t nodes[8];
-    double w[8], M = 0, uf[3] = {0, 0, 0};
-    for (int c = 0; c < 8; ++c) {
-      const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-      nodes[c] = euler.node_index(ci + di, cj + dj, ck + dk);
-      w[c] = (di ? fx : 1 - fx) * (dj ? fy : 1 - fy) * (dk ? fz : 1 - fz);
-      const double mc = nmass[nodes[c]];
-      const double wm = mc > light ? w[c] * mc : 0.0;
-      M += wm;
-      uf[0] += wm * ux[nodes[c]], uf[1] += wm * uy[nodes[c]], uf[2] += wm * uz[nodes[c]];
-    }
+    Stencil st = stencil(euler, ci, cj, ck, gx - ci, gy - cj, gz - ck, light);
+    const std::size_t* nodes = st.nodes;
+    const double* w = st.w;
+    const double M = st.M;
+    double* uf = st.uf;
     if (!(M > 0)) { // no gelatin left at the point
       pd_[p] = 0;
       continue;
     }
-    for (double& c : uf) c /= M;
+    for (int k = 0; k < 3; ++k) uf[k] /= M;
     // Approach rate: fluid velocity relative to the shell, into the shell (against m).
     const double rate = -((uf[0] - vp[0]) * m[0] + (uf[1] - vp[1]) * m[1] + (uf[2] - vp[2]) * m[2]);
     pd_[p] += rate * dt;
@@ -210,7 +244,13 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     for (int k2 = 0; k2 < 3; ++k2) last_force_[k2] -= J[k2] / dt;
   }
 
-  // Apply the fluid velocity increments; the kinetic energy they add is the coupling's work.
+  apply_fluid_increments(euler);
+}
+
+void PenaltyCoupling::apply_fluid_increments(euler::EulerSolver& euler) {
+  // The kinetic energy the increments add is the coupling's work on the fluid.
+  const auto nmass = euler.node_mass();
+  const auto ux = euler.velocity(0), uy = euler.velocity(1), uz = euler.velocity(2);
   std::sort(touched_.begin(), touched_.end());
   for (std::size_t n : touched_) {
     const double u[3] = {ux[n], uy[n], uz[n]};

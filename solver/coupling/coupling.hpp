@@ -95,6 +95,10 @@ public:
   double stiffness_N_m() const { return k0_; }
 
 private:
+  /// Adds the velocity increments of one couple() call to the touched Euler nodes (sorted, so
+  /// the order is thread-count independent), tallying the work and impulse on the fluid.
+  void apply_fluid_increments(euler::EulerSolver& euler);
+
   CouplingOptions opt_;
   int npe_ = 2;
   double h_ = 0, k0_ = 0, rho0_ = 0;
