@@ -26,8 +26,8 @@ using Clock = std::chrono::steady_clock;
 
 } // namespace
 
-// Euler grid around the projectile and the impact region (symmetry none: the shell is whole).
-// z = 0 (the impact point) is a node plane, so the flat plate starts on grid nodes.
+// Euler grid around the projectile and the impact region; a symmetric model keeps x >= 0 (and
+// y >= 0). z = 0 (the impact point) is a node plane, so the flat plate starts on grid nodes.
 GridSpec coupled_grid(const Case& c) {
   const EulerConfig& e = c.euler;
   const double h = e.cell_size_m;
@@ -38,22 +38,38 @@ GridSpec coupled_grid(const Case& c) {
   const int nback = std::max(2, static_cast<int>(std::ceil(e.back_margin_m / h - 1e-9)));
   const double top = c.projectile.standoff_m + c.projectile.length_m + e.front_margin_m;
   const int nup = static_cast<int>(std::ceil(top / h - 1e-9));
+  const auto [sx, sy] = symmetry_planes(c);
   GridSpec g;
   g.spacing = {h, h, h};
-  g.cells = {2 * nlat, 2 * nlat, nback + nup};
+  g.cells = {sx ? nlat : 2 * nlat, sy ? nlat : 2 * nlat, nback + nup};
   for (int d = 0; d < 3; ++d)
     if (e.cells[d] > 0) g.cells[d] = e.cells[d];
-  // Centred on the aim point in x, y; snapped to whole cells so z = 0 stays a node plane.
+  // Centred on the aim point in x, y (or starting on the symmetry planes); snapped to whole
+  // cells so z = 0 stays a node plane.
   const double ax = std::round(c.projectile.aim_point_m[0] / h) * h;
   const double ay = std::round(c.projectile.aim_point_m[1] / h) * h;
-  g.origin = {ax - 0.5 * g.cells[0] * h, ay - 0.5 * g.cells[1] * h, -nback * h};
+  g.origin = {sx ? 0.0 : ax - 0.5 * g.cells[0] * h, sy ? 0.0 : ay - 0.5 * g.cells[1] * h,
+              -nback * h};
   if (g.num_cells() > 400'000'000ull)
     throw InputError(c.source_file, 0, "euler.cell_size_m",
                      fmt::format("gives {} cells (over 4e8): use larger cells", g.num_cells()));
   return g;
 }
 
-HoleStats eroded_clusters(const shell::ShellSolver& s) {
+std::array<bool, 2> symmetry_planes(const Case& c) {
+  const Symmetry s = c.euler.symmetry;
+  const std::array<bool, 2> planes{s != Symmetry::none, s == Symmetry::quarter};
+  const auto& aim = c.projectile.aim_point_m;
+  if ((planes[0] && aim[0] != 0.0) || (planes[1] && aim[1] != 0.0) ||
+      (planes[0] && c.target.kind == TargetKind::half_ring &&
+       c.target.impact == ImpactLocation::side))
+    throw InputError(c.source_file, 0, "euler.symmetry",
+                     "a symmetric model needs the impact on its symmetry plane(s) (aim point 0, "
+                     "centre impact); use symmetry = \"none\"");
+  return planes;
+}
+
+HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> planes) {
   const std::size_t ne = s.num_elements();
   std::vector<int> parent(ne), first(s.num_nodes(), -1);
   for (std::size_t e = 0; e < ne; ++e) parent[e] = static_cast<int>(e);
@@ -72,6 +88,20 @@ HoleStats eroded_clusters(const shell::ShellSolver& s) {
       if (a != b) parent[std::max(a, b)] = std::min(a, b); // deterministic: smaller index wins
     }
   }
+  // A cluster that touches a symmetry plane continues in the mirrored part: it stands for 2
+  // (4 at both planes) of itself; one that does not has its copies there, counted as clusters.
+  double size = 0;
+  for (std::size_t i = 0; i < s.num_nodes(); ++i)
+    size = std::max({size, std::abs(s.x0_[i]), std::abs(s.y0_[i])});
+  std::vector<std::uint8_t> touches(ne, 0); // bit 0: x = 0, bit 1: y = 0 (per root)
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (!s.eroded_[e]) continue;
+    for (int n : s.quads_[e]) {
+      if (planes[0] && std::abs(s.x0_[n]) <= 1e-9 * size) touches[root(static_cast<int>(e))] |= 1;
+      if (planes[1] && std::abs(s.y0_[n]) <= 1e-9 * size) touches[root(static_cast<int>(e))] |= 2;
+    }
+  }
+  const double copies = (planes[0] ? 2.0 : 1.0) * (planes[1] ? 2.0 : 1.0);
   std::vector<double> area(ne, 0.0);
   std::vector<long long> count(ne, 0);
   HoleStats h;
@@ -86,8 +116,10 @@ HoleStats eroded_clusters(const shell::ShellSolver& s) {
                  cz = d1[0] * d2[1] - d1[1] * d2[0];
     const double a = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
     const int r = root(static_cast<int>(e));
-    if (count[r] == 0) ++h.clusters;
-    area[r] += a, ++count[r], h.area_m2 += a;
+    const double images = ((touches[r] & 1) ? 2.0 : 1.0) * ((touches[r] & 2) ? 2.0 : 1.0);
+    if (count[r] == 0) h.clusters += static_cast<long long>(copies / images);
+    const long long mult = static_cast<long long>(images);
+    area[r] += a * images, count[r] += mult, h.area_m2 += a * copies;
   }
   for (std::size_t e = 0; e < ne; ++e)
     if (count[e] > h.largest_elements || (count[e] == h.largest_elements && area[e] > h.largest_m2))
@@ -119,6 +151,10 @@ struct CoupledRunner {
   std::unique_ptr<coupling::CoupledStepper> stepper;
   History hist;
   int probe_near = -1, probe_far = -1, probe_mid = -1;
+  /// Symmetry planes x = 0, y = 0 of the model and the share of the whole target it holds:
+  /// histories and summary give whole-target values (forces, energies, masses, eroded counts).
+  std::array<bool, 2> planes{false, false};
+  double sf = 1;
   double mass0 = 0, e0 = 0, impulse = 0, peak_force = 0, t_first = -1, t_last = -1;
   double mass_beyond = 0;
   double leak_max = 0; ///< largest leaked fraction over the run (GelatinState::leaked_kg)
@@ -138,7 +174,9 @@ struct CoupledRunner {
     if (c.target.kind != TargetKind::plate && c.target.kind != TargetKind::half_ring)
       throw InputError(c.source_file, 0, "target.kind",
                        "run_coupled_case runs kind = \"plate\" or \"half_ring\"");
-    mesh = meshing::make_target(c.target);
+    planes = symmetry_planes(c);
+    sf = (planes[0] ? 2.0 : 1.0) * (planes[1] ? 2.0 : 1.0);
+    mesh = meshing::make_target(c.target, c.euler.symmetry);
     shell::ShellSection sec;
     sec.thickness_m = c.target.thickness_m;
     sec.layer_angles_deg = c.target.layer_angles_deg;
@@ -149,6 +187,7 @@ struct CoupledRunner {
     mat.fabric = c.target.resolved;
     shell::ShellOptions sopt;
     sopt.dt_safety = c.run.dt_safety;
+    sopt.symmetry_planes = planes;
     if (opt.force_parallel) sopt.parallel_min = 0;
     shell = std::make_unique<shell::ShellSolver>(mesh, sec, mat, sopt);
     for (const auto& note : shell->material_notes()) obs.on_log(LogLevel::info, note);
@@ -158,6 +197,13 @@ struct CoupledRunner {
       shell->fix("edge_all", edge->nodes, shell::dof_all); // clamped: all DOFs
     else
       shell->add_springs("edge_all", edge->nodes, c.target.springs);
+    // Mirror planes: no normal motion, no rotation about the in-plane axes (pseudo-vector).
+    if (planes[0])
+      shell->fix("symmetry_x", mesh.find_set("symmetry_x")->nodes,
+                 shell::dof_x | shell::dof_ry | shell::dof_rz);
+    if (planes[1])
+      shell->fix("symmetry_y", mesh.find_set("symmetry_y")->nodes,
+                 shell::dof_y | shell::dof_rx | shell::dof_rz);
     if (opt.precut_hole_radius_m > 0)
       precut_hole(*shell, c.projectile.aim_point_m, opt.precut_hole_radius_m);
     auto probe = [&](const char* name) {
@@ -168,13 +214,17 @@ struct CoupledRunner {
     probe_mid = probe("probe_edge_middle");
 
     grid = coupled_grid(c);
-    if (c.euler.symmetry != Symmetry::none)
-      obs.on_log(LogLevel::warning, "coupled runs model the whole target: euler.symmetry is "
-                                    "ignored (symmetry none)");
+    if (sf > 1)
+      obs.on_log(LogLevel::info,
+                 fmt::format("symmetric model ({}): {} of the target; histories and summary give "
+                             "whole-target values",
+                             io::to_string(c.euler.symmetry), sf == 4 ? "a quarter" : "half"));
     euler::MaterialModel gel = euler::make_material(c.projectile.resolved);
     gel.rho0_kg_m3 = c.projectile.density_kg_m3;
     std::array<euler::FaceBc, 6> bc;
     bc.fill(euler::FaceBc::outflow);
+    if (planes[0]) bc[0] = euler::FaceBc::wall; // x-min face on x = 0
+    if (planes[1]) bc[2] = euler::FaceBc::wall; // y-min face on y = 0
     euler::SolverOptions eopt;
     eopt.dt_safety = c.run.dt_safety;
     eopt.dt_min_fraction = c.run.dt_min_fraction;
@@ -288,8 +338,8 @@ struct CoupledRunner {
     return g;
   }
 
-  /// Gelatin in the bottom cell layer and in all boundary layers, and the bottom layer's -z
-  /// momentum (for the split of the outflow by face).
+  /// Gelatin in the bottom cell layer and in all outflow boundary layers (a symmetry plane is a
+  /// wall), and the bottom layer's -z momentum (for the split of the outflow by face).
   std::array<double, 3> boundary_layer_mass() const {
     const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
     const auto m = euler->mass(0);
@@ -297,7 +347,8 @@ struct CoupledRunner {
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
-          const bool lat = i == 0 || j == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1;
+          const bool lat = (i == 0 && !planes[0]) || (j == 0 && !planes[1]) || i == nx - 1 ||
+                           j == ny - 1 || k == nz - 1;
           if (!lat && k != 0) continue;
           const double mc = m[grid.index(i, j, k)];
           all += mc;
@@ -312,17 +363,38 @@ struct CoupledRunner {
     return mass_through > 0 ? (p_through + out_beyond_p) / mass_through : 0.0;
   }
 
+  /// The whole target's force from the model's: components across a symmetry plane cancel with
+  /// the mirrored part, the others add up (sf copies).
+  std::array<double, 3> whole(const std::array<double, 3>& v) const {
+    return {planes[0] ? 0.0 : sf * v[0], planes[1] ? 0.0 : sf * v[1], sf * v[2]};
+  }
+
+  /// Reaction magnitude of a node of the whole target: a node on a symmetry plane is held half
+  /// by the model (its mirror the other half), so the in-plane components double and the
+  /// normal one cancels.
   double node_reaction(int n) const {
     if (n < 0) return 0;
-    const double* r = &shell->reaction_[3 * static_cast<std::size_t>(n)];
+    const std::size_t i = static_cast<std::size_t>(n);
+    // Support and spring forces on the node (one of the two is zero on an edge node).
+    std::array<double, 3> r{};
+    for (int d = 0; d < 3; ++d) r[d] = shell->reaction_[3 * i + d] + shell->fspr_[3 * i + d];
+    const double size = 0.5 * (c_size());
+    for (int a = 0; a < 2; ++a) {
+      const double xa = a == 0 ? shell->x0_[i] : shell->y0_[i];
+      if (!planes[a] || std::abs(xa) > 1e-9 * size) continue;
+      for (int d = 0; d < 3; ++d) r[d] = d == a ? 0.0 : 2.0 * r[d];
+    }
     return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  }
+  double c_size() const {
+    return cs.target.kind == TargetKind::plate ? cs.target.side_m : cs.target.diameter_m;
   }
 
   void record() {
     const auto& e = *euler;
     const auto& T = e.totals();
     const auto en = shell->energies();
-    const auto& cf = stepper->contact_force();
+    const auto cf = whole(stepper->contact_force());
     const double f = std::sqrt(cf[0] * cf[0] + cf[1] * cf[1] + cf[2] * cf[2]);
     const double dt = stepper->last_dt();
     impulse += f * dt;
@@ -349,8 +421,8 @@ struct CoupledRunner {
     const double etot = e.kinetic_energy() + e.internal_energy() + T.hourglass_work_J +
                         T.boundary_energy_J + T.remap_ke_lost_J + T.debris_energy_J + en.total() -
                         en.external_work + ecpl;
-    double redge = 0;
-    for (std::size_t n = 0; n < shell->num_nodes(); ++n) redge += shell->reaction_[3 * n + 2];
+    // The edge supports or springs (set_reaction: the symmetry planes' constraints are not in it).
+    const double redge = sf * shell->set_reaction("edge_all")[2];
     // One history row: each column's name and unit beside its value (the first row makes the
     // columns).
     append_row(hist, {
@@ -360,20 +432,20 @@ struct CoupledRunner {
                          {"contact_force", "N", f},
                          {"contact_force_z", "N", -cf[2]},
                          {"impulse", "N s", impulse},
-                         {"energy_euler_kinetic", "J", e.kinetic_energy()},
-                         {"energy_euler_internal", "J", e.internal_energy()},
-                         {"energy_euler_hourglass", "J", T.hourglass_work_J},
-                         {"energy_euler_boundary", "J", T.boundary_energy_J},
-                         {"energy_shell_kinetic", "J", en.kinetic},
-                         {"energy_shell_internal", "J", en.internal},
-                         {"energy_shell_hourglass", "J", en.hourglass},
-                         {"energy_shell_eroded", "J", en.eroded},
-                         {"energy_shell_spring_damping", "J", en.spring + en.damping},
-                         {"energy_coupling", "J", ecpl},
-                         {"energy_total", "J", etot},
+                         {"energy_euler_kinetic", "J", sf * e.kinetic_energy()},
+                         {"energy_euler_internal", "J", sf * e.internal_energy()},
+                         {"energy_euler_hourglass", "J", sf * T.hourglass_work_J},
+                         {"energy_euler_boundary", "J", sf * T.boundary_energy_J},
+                         {"energy_shell_kinetic", "J", sf * en.kinetic},
+                         {"energy_shell_internal", "J", sf * en.internal},
+                         {"energy_shell_hourglass", "J", sf * en.hourglass},
+                         {"energy_shell_eroded", "J", sf * en.eroded},
+                         {"energy_shell_spring_damping", "J", sf * (en.spring + en.damping)},
+                         {"energy_coupling", "J", sf * ecpl},
+                         {"energy_total", "J", sf * etot},
                          {"energy_error_rel", "1", (etot - e0) / e0},
-                         {"eroded_elements", "1", static_cast<double>(shell->eroded_count())},
-                         {"mass_beyond_back_face", "kg", mass_beyond},
+                         {"eroded_elements", "1", sf * static_cast<double>(shell->eroded_count())},
+                         {"mass_beyond_back_face", "kg", sf * mass_beyond},
                          {"mass_beyond_fraction", "1", mass_beyond / mass0},
                          {"coupling_active_points", "1",
                           static_cast<double>(stepper->coupling().active_points())},
@@ -382,7 +454,7 @@ struct CoupledRunner {
                          {"reaction_probe_far", "N", node_reaction(probe_far)},
                          {"reaction_probe_edge_middle", "N", node_reaction(probe_mid)},
                          {"reaction_edge_all", "N", redge},
-                         {"gelatin_momentum_toward_target", "N s", p_toward},
+                         {"gelatin_momentum_toward_target", "N s", sf * p_toward},
                          {"residual_velocity", "m/s", residual_velocity()},
                          {"mass_through_fraction", "1", mass_through / mass0},
                          {"mass_leaked_fraction", "1", g.leaked_kg / mass0},
@@ -456,23 +528,23 @@ struct CoupledRunner {
 
   void fill_summary(RunResult& r, const std::string& status) {
     Summary& S = r.summary;
-    const std::size_t eroded = shell->eroded_count();
+    const auto eroded = static_cast<long long>(sf) * static_cast<long long>(shell->eroded_count());
     const double frac = mass_beyond / mass0, through = mass_through / mass0;
-    const HoleStats holes = eroded_clusters(*shell);
+    const HoleStats holes = eroded_clusters(*shell, planes);
     const bool hole = holes.largest_elements >= kMinHoleElements;
     const bool penetrated = hole && through > kPenetrationMassFraction;
     const double dur = t_last > t_first ? t_last - t_first : 0;
-    const double mv0 = mass0 * cs.projectile.velocity_m_s;
+    const double mv0 = mass0 * cs.projectile.velocity_m_s; // the model's share; impulse is whole
     S.set("case", cs.name);
     S.set("status", status);
     S.set("target", std::string(cs.target.kind == TargetKind::plate ? "plate" : "half_ring"));
     S.set("penetrated", penetrated);
     S.set("penetration.through_hole", hole);
     S.set("penetration.mass_beyond_fraction", frac);
-    S.set("penetration.mass_through_kg", mass_through);
+    S.set("penetration.mass_through_kg", sf * mass_through);
     S.set("penetration.mass_through_fraction", through);
     S.set("penetration.mass_fraction_threshold", kPenetrationMassFraction);
-    S.set("penetration.outflow_beyond_kg", out_beyond);
+    S.set("penetration.outflow_beyond_kg", sf * out_beyond);
     S.set("penetration.residual_velocity_m_s", residual_velocity());
     S.set("penetration.leaked_fraction_max", leak_max);
     S.set("hole.area_m2", holes.area_m2);
@@ -484,24 +556,26 @@ struct CoupledRunner {
     S.set("end.reason", std::string(status == "completed" ? end_reason : status.c_str()));
     S.set("end.transit_s", transit_s());
     S.set("end.momentum_toward_target_fraction", mv0 > 0 ? p_toward / mv0 : 0.0);
-    S.set("eroded_elements", static_cast<long long>(eroded));
+    S.set("eroded_elements", eroded);
     S.set("time.end_s", stepper->time());
     set_run_stats(S, r, static_cast<long long>(stepper->cycle()), grid);
-    S.set("shell.elements", static_cast<long long>(shell->num_elements()));
+    S.set("model.symmetry", std::string(io::to_string(cs.euler.symmetry)));
+    S.set("model.symmetry_factor", sf);
+    S.set("shell.elements", static_cast<long long>(shell->num_elements())); // modelled
     S.set("coupling.points", static_cast<long long>(stepper->coupling().num_points()));
     S.set("coupling.points_per_edge",
           static_cast<long long>(stepper->coupling().points_per_edge()));
-    S.set("projectile.mass_kg", mass0);
+    S.set("projectile.mass_kg", sf * mass0);
     S.set("projectile.velocity_m_s", cs.projectile.velocity_m_s);
     S.set("force.peak_N", peak_force);
     S.set("force.mean_N", dur > 0 ? impulse / dur : 0.0);
     S.set("force.duration_s", dur);
     S.set("impulse.N_s", impulse);
-    S.set("impulse.ratio_to_mV0", impulse / mv0);
+    S.set("impulse.ratio_to_mV0", impulse / (sf * mv0));
     const auto* ee = hist.find("energy_error_rel");
     S.set("energy.error_rel", ee && !ee->values.empty() ? ee->values.back() : 0.0);
-    S.set("energy.initial_J", e0);
-    S.set("energy.coupling_J", stepper->coupling().totals().energy_J());
+    S.set("energy.initial_J", sf * e0);
+    S.set("energy.coupling_J", sf * stepper->coupling().totals().energy_J());
     const auto& Tm = euler->totals();
     const double m_now = euler->total_mass(0) + Tm.outflow_mass_kg[0] + Tm.debris_mass_kg[0];
     S.set("mass.error_rel", std::abs(m_now - mass0) / mass0);

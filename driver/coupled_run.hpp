@@ -7,6 +7,7 @@
 #include "coupling/coupling.hpp"
 #include "driver/run_case.hpp"
 
+#include <array>
 #include <filesystem>
 
 namespace si::driver {
@@ -44,15 +45,21 @@ struct CoupledRunOptions {
 
 /// Eroded-element clusters (connected through shared nodes) and their areas in the initial
 /// configuration: the holes of the verdict (docs/threshold.md).
-/// The Euler grid a coupled run uses (symmetry none: the shell is whole); z = 0 (the impact
-/// point) is a node plane. InputError for a cell size outside (0, 0.05] m or over 4e8 cells.
+/// The Euler grid a coupled run uses (x >= 0 / y >= 0 on a symmetric model's planes); z = 0 (the
+/// impact point) is a node plane. InputError for a cell size outside (0, 0.05] m or over 4e8 cells.
 GridSpec coupled_grid(const Case& c);
+
+/// The symmetry planes (x = 0, y = 0) of a coupled model from euler.symmetry; InputError when
+/// the impact is not on them (off-centre aim point, half-ring side impact).
+std::array<bool, 2> symmetry_planes(const Case& c);
 
 struct HoleStats {
   long long clusters = 0, largest_elements = 0;
   double area_m2 = 0, largest_m2 = 0; ///< all eroded elements; the largest cluster
 };
-HoleStats eroded_clusters(const shell::ShellSolver& s);
+/// With symmetry `planes`, the counts and areas are the whole target's: a cluster touching a
+/// plane continues in the mirrored part, one that does not has mirrored copies.
+HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> planes = {false, false});
 
 /// Runs a plate or half_ring case. InputError for other target kinds. On a SolverError the
 /// histories and a summary with status "failed" are written, then the error is rethrown.

@@ -228,4 +228,87 @@ ShellMesh make_target(const TargetConfig& cfg) {
   throw std::logic_error("make_target: unknown target kind");
 }
 
+ShellMesh make_target(const TargetConfig& cfg, Symmetry sym) {
+  ShellMesh full = make_target(cfg);
+  if (sym == Symmetry::none || full.quads.empty()) return full;
+  const bool sy = sym == Symmetry::quarter;
+  double size = 0;
+  for (std::size_t i = 0; i < full.num_nodes(); ++i)
+    size = std::max({size, std::abs(full.x[i]), std::abs(full.y[i]), std::abs(full.z[i])});
+  const double tol = 1e-9 * size;
+  // An element is kept when all its nodes lie on the kept side; one with nodes on both sides
+  // straddles a symmetry plane, which is then not a node line of the mesh.
+  std::vector<int> renum(full.num_nodes(), -1);
+  ShellMesh m;
+  for (std::size_t e = 0; e < full.quads.size(); ++e) {
+    const auto& q = full.quads[e];
+    int below = 0, above = 0;
+    for (int n : q) {
+      below += full.x[n] < -tol || (sy && full.y[n] < -tol);
+      above += full.x[n] > tol && (!sy || full.y[n] > tol);
+    }
+    if (below > 0 && below < 4 && above > 0) {
+      const bool odd_x = cfg.kind == TargetKind::plate ? cfg.elements_per_side % 2 != 0
+                                                       : cfg.circumferential_elements % 2 != 0;
+      throw InputError(
+          "", 0, "euler.symmetry",
+          fmt::format("the target mesh has no node line on the {} = 0 symmetry plane ({} is "
+                      "odd): use an even count or symmetry = \"{}\"",
+                      odd_x ? "x" : "y",
+                      cfg.kind == TargetKind::plate ? "target.elements_per_side"
+                      : odd_x                       ? "target.circumferential_elements"
+                                                    : "target.axial_elements",
+                      odd_x ? "none" : "half"));
+    }
+    if (below > 0) continue;
+    std::array<int, 4> nq{};
+    for (int c = 0; c < 4; ++c) {
+      int& r = renum[q[c]];
+      if (r < 0) {
+        // Nodes on a plane sit exactly on it (Gmsh leaves ~1e-13 m), where the Euler wall is.
+        const auto snap = [tol](double v) { return std::abs(v) <= tol ? 0.0 : v; };
+        r = static_cast<int>(m.x.size());
+        m.x.push_back(snap(full.x[q[c]]));
+        m.y.push_back(sy ? snap(full.y[q[c]]) : full.y[q[c]]);
+        m.z.push_back(full.z[q[c]]);
+      }
+      nq[c] = r;
+    }
+    m.quads.push_back(nq);
+    m.fibre.push_back(full.fibre[e]);
+  }
+  for (const auto& s : full.node_sets) {
+    if (s.name.rfind("probe_", 0) == 0) continue; // picked again below
+    NodeSet k{s.name, {}};
+    for (int n : s.nodes)
+      if (renum[n] >= 0) k.nodes.push_back(renum[n]);
+    if (!k.nodes.empty()) m.node_sets.push_back(std::move(k));
+  }
+  NodeSet px{"symmetry_x", {}}, py{"symmetry_y", {}};
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    if (m.x[i] == 0.0) px.nodes.push_back(static_cast<int>(i));
+    if (sy && m.y[i] == 0.0) py.nodes.push_back(static_cast<int>(i));
+  }
+  m.node_sets.push_back(std::move(px));
+  if (sy) m.node_sets.push_back(std::move(py));
+  // The probes of the whole mesh, mirrored into the kept part (same values by symmetry).
+  const auto pick = [&](const char* name) {
+    const NodeSet* s = full.find_set(name);
+    const int n = s->nodes.front();
+    return Vec3{std::abs(full.x[n]), sy ? std::abs(full.y[n]) : full.y[n], full.z[n]};
+  };
+  const Vec3 mid = pick("probe_edge_middle"), near = pick("probe_near"), far = pick("probe_far");
+  const auto& all = set_of(m, "edge_all").nodes;
+  const auto closest = [&](const Vec3& p) {
+    return pick_node(m, all, [&](const Vec3& q) {
+      const Vec3 d = sub(q, p);
+      return dot(d, d);
+    });
+  };
+  m.node_sets.push_back({"probe_edge_middle", {closest(mid)}});
+  m.node_sets.push_back({"probe_near", {closest(near)}});
+  m.node_sets.push_back({"probe_far", {closest(far)}});
+  return m;
+}
+
 } // namespace si::meshing

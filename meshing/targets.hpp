@@ -11,6 +11,7 @@
 //  - both: probe_edge_middle (plate: middle of edge_xmin; ring: middle of edge_end_a),
 //    probe_near / probe_far (boundary nodes nearest to / farthest from the impact point, the
 //    origin; ties go to the lexicographically smallest (x, y, z)), one node each.
+//  - symmetric part (make_target with a Symmetry): see below.
 //  - quads counter-clockwise seen from the projectile side (+z at the impact point); fibre (0 deg)
 //    per element: +x on the plate, circumferential (increasing theta) on the ring.
 #include "core/case.hpp"
@@ -22,5 +23,10 @@ ShellMesh make_plate(const TargetConfig& cfg);
 ShellMesh make_half_ring(const TargetConfig& cfg);
 /// Dispatch on cfg.kind; rigid_plate gives an empty mesh (the Euler solver models it as a wall).
 ShellMesh make_target(const TargetConfig& cfg);
+/// The part of the target a symmetric model keeps: x >= 0 (half) or x, y >= 0 (quarter), with
+/// the node sets restricted to it, "symmetry_x" (nodes on x = 0) and "symmetry_y" (y = 0), and
+/// the probes of the whole mesh mirrored into it. InputError (field euler.symmetry) when a
+/// symmetry plane is not a node line of the mesh (an odd element count across it).
+ShellMesh make_target(const TargetConfig& cfg, Symmetry sym);
 
 } // namespace si::meshing

@@ -16,7 +16,7 @@ si::Frame case_preview(const si::Case& c) {
   si::Case placed = c;
   if (rigid) placed.projectile.standoff_m = si::driver::clear_standoff_m(c);
   if (!rigid) {
-    const si::ShellMesh m = si::meshing::make_target(c.target);
+    const si::ShellMesh m = si::meshing::make_target(c.target, c.euler.symmetry);
     si::ShellFrame s;
     s.x = m.x;
     s.y = m.y;

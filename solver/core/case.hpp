@@ -54,9 +54,11 @@ enum class Fabric58Erosion { maximum_strain, effective_strain };
 /// What the stress does beyond the peak of a mode: MAT 58's softening branch of the damage curve
 /// with SLIM x strength as its floor, or the legacy drop to the floor at the peak strain.
 enum class Fabric58PostPeak { softening, drop };
-/// Crack-band regularisation of the post-peak branch (docs/fabric58.md): none (pure MAT 58, mesh
-/// dependent) or the fracture energy of the card at the reference element size h_ref.
-enum class Fabric58Regularization { none, crack_band };
+/// Regularisation (docs/fabric58.md): none (pure MAT 58, mesh dependent), crack band (the
+/// post-peak branch holds the fracture energy of the card at the reference element size h_ref) or
+/// nonlocal (the erosion criterion reads the effective strain averaged over a disk of radius
+/// nonlocal_radius_m on the shell, a length of the material rather than of the mesh).
+enum class Fabric58Regularization { none, crack_band, nonlocal };
 
 /// LS-DYNA *MAT_LAMINATED_COMPOSITE_FABRIC (MAT 58) card, SI units.
 struct Fabric58 {
@@ -80,6 +82,8 @@ struct Fabric58 {
   /// Element size at which the card's post-peak branch holds (crack band): 0.6096 m / 100, the
   /// paper's plate shells, m.
   double h_ref_m = 0.006096;
+  /// Radius of the averaging disk of nonlocal erosion, m.
+  double nonlocal_radius_m = 0.012;
   bool operator==(const Fabric58&) const = default;
 };
 

@@ -260,6 +260,20 @@ void check_symmetry(const Case& c, const toml::table& root, const std::string& f
                      format_double(aim[1])));
   if (c.target.kind == TargetKind::half_ring && c.target.impact == ImpactLocation::side)
     fail("a side impact on the half-ring is not symmetric about x = 0");
+  // The kept part of a shell target ends on the planes: they must be node lines of the mesh.
+  const bool quarter = c.euler.symmetry == Symmetry::quarter;
+  if (c.target.kind == TargetKind::plate && c.target.elements_per_side % 2 != 0)
+    fail(fmt::format("target.elements_per_side = {} is odd, so x = 0 is not a node line of the "
+                     "plate's mesh",
+                     c.target.elements_per_side));
+  if (c.target.kind == TargetKind::half_ring && c.target.circumferential_elements % 2 != 0)
+    fail(fmt::format("target.circumferential_elements = {} is odd, so the crown is not a node "
+                     "line of the ring's mesh",
+                     c.target.circumferential_elements));
+  if (quarter && c.target.kind == TargetKind::half_ring && c.target.axial_elements % 2 != 0)
+    fail(fmt::format("target.axial_elements = {} is odd, so y = 0 is not a node line of the "
+                     "ring's mesh (the paper's 318 x 73 ring takes symmetry = \"half\")",
+                     c.target.axial_elements));
   // An orthotropic ply is mirror-symmetric about x = 0 and y = 0 only with axes along x and y.
   for (const double a : c.target.layer_angles_deg)
     if (std::fmod(std::abs(a), 90.0) != 0.0)

@@ -140,10 +140,12 @@ void read_fabric58(TableReader& mat, Fabric58& m, bool complete) {
                  {"effective_strain", Fabric58Erosion::effective_strain}});
   mat.read_enum("post_peak", m.post_peak,
                 {{"softening", Fabric58PostPeak::softening}, {"drop", Fabric58PostPeak::drop}});
-  mat.read_enum(
-      "regularization", m.regularization,
-      {{"none", Fabric58Regularization::none}, {"crack_band", Fabric58Regularization::crack_band}});
+  mat.read_enum("regularization", m.regularization,
+                {{"none", Fabric58Regularization::none},
+                 {"crack_band", Fabric58Regularization::crack_band},
+                 {"nonlocal", Fabric58Regularization::nonlocal}});
   mat.read("h_ref_m", m.h_ref_m, positive());
+  mat.read("nonlocal_radius_m", m.nonlocal_radius_m, positive());
   if (m.erods < 0.0 && m.erosion == Fabric58Erosion::maximum_strain)
     mat.fail("erods", mat.raw().get("erods"),
              "a negative erods (full-strain-tensor effective strain) needs erosion = "
@@ -257,9 +259,13 @@ std::string fabric58_toml(const Fabric58& m, const std::string& prefix) {
   append_kv(s, "post_peak", quote(m.post_peak == Fabric58PostPeak::drop ? "drop" : "softening"),
             "after the peak: \"softening\" (MAT 58 branch, SLIM floor) | \"drop\" (to SLIM)");
   append_kv(s, "regularization",
-            quote(m.regularization == Fabric58Regularization::crack_band ? "crack_band" : "none"),
-            "\"crack_band\" (fracture energy of the card at h_ref_m) | \"none\" (pure MAT 58)");
+            quote(m.regularization == Fabric58Regularization::crack_band ? "crack_band"
+                  : m.regularization == Fabric58Regularization::nonlocal ? "nonlocal"
+                                                                         : "none"),
+            "\"crack_band\" (fracture energy of the card at h_ref_m) | \"nonlocal\" (erosion on "
+            "the strain averaged over nonlocal_radius_m) | \"none\" (pure MAT 58)");
   kv("h_ref_m", m.h_ref_m, "m, element size the post-peak branch holds at (crack band)");
+  kv("nonlocal_radius_m", m.nonlocal_radius_m, "m, averaging disk radius (nonlocal)");
   kv("efail11t", m.efail11t, "1, maximum_strain limit e11 tension (0 = erods)");
   kv("efail11c", m.efail11c, "1, maximum_strain limit e11 compression (0 = erods)");
   kv("efail22t", m.efail22t, "1, maximum_strain limit e22 tension (0 = erods)");

@@ -170,6 +170,13 @@ void validate_card(const Fabric58& c) {
   require_non_negative(c, "EFAIL12", c.efail12);
   if (c.regularization == Fabric58Regularization::crack_band)
     require_positive(c, "H_REF", c.h_ref_m);
+  if (c.regularization == Fabric58Regularization::nonlocal) {
+    require_positive(c, "NONLOCAL_RADIUS", c.nonlocal_radius_m);
+    if (c.erosion != Fabric58Erosion::effective_strain)
+      bad(c, "REGULARIZATION",
+          "nonlocal erosion averages the effective strain: it needs erosion "
+          "= \"effective_strain\"");
+  }
   if (c.fs != -1 && c.fs != 0 && c.fs != 1) bad(c, "FS", "must be -1, 0 or 1, got " + num(c.fs));
 }
 

@@ -26,7 +26,8 @@ std::array<double, 3> bilinear(const std::array<int, 4>& q, std::span<const doub
 
 NonlocalWeights nonlocal_weights(std::span<const std::array<int, 4>> quads,
                                  std::span<const double> x, std::span<const double> y,
-                                 std::span<const double> z, double radius_m) {
+                                 std::span<const double> z, double radius_m,
+                                 std::array<bool, 2> mirror) {
   const std::size_t ne = quads.size();
   // Samples per element and a bucket grid of cell `radius_m` (plus the largest element size) so
   // each centroid visits only nearby elements.
@@ -55,25 +56,33 @@ NonlocalWeights nonlocal_weights(std::span<const std::array<int, 4>> quads,
   W.ptr.assign(ne + 1, 0);
   const double r2 = radius_m * radius_m;
   for (std::size_t e = 0; e < ne; ++e) {
-    const auto [bx, by, bz] = key(cen[e]);
-    std::vector<std::pair<int, int>> row; // (element, samples inside)
-    for (long i = bx - 1; i <= bx + 1; ++i)
-      for (long j = by - 1; j <= by + 1; ++j)
-        for (long k = bz - 1; k <= bz + 1; ++k) {
-          const auto it = buckets.find({i, j, k});
-          if (it == buckets.end()) continue;
-          for (int o : it->second) {
-            int inside = 0;
-            for (int s = 0; s < kSamples * kSamples; ++s) {
-              const auto& p = smp[static_cast<std::size_t>(o) * kSamples * kSamples + s];
-              const double dx = p[0] - cen[e][0], dy = p[1] - cen[e][1], dz = p[2] - cen[e][2];
-              inside += dx * dx + dy * dy + dz * dz < r2;
+    std::map<int, int> inside_of; // element -> samples inside (its mirror images' included)
+    // The disk around each mirror image of the centroid finds the samples whose images lie in
+    // the disk around the centroid: the elements of the other side, which the model lacks.
+    for (int im = 0; im < 4; ++im) {
+      if (((im & 1) && !mirror[0]) || ((im & 2) && !mirror[1])) continue;
+      const std::array<double, 3> c{im & 1 ? -cen[e][0] : cen[e][0],
+                                    im & 2 ? -cen[e][1] : cen[e][1], cen[e][2]};
+      const auto [bx, by, bz] = key(c);
+      for (long i = bx - 1; i <= bx + 1; ++i)
+        for (long j = by - 1; j <= by + 1; ++j)
+          for (long k = bz - 1; k <= bz + 1; ++k) {
+            const auto it = buckets.find({i, j, k});
+            if (it == buckets.end()) continue;
+            for (int o : it->second) {
+              int inside = 0;
+              for (int s = 0; s < kSamples * kSamples; ++s) {
+                const auto& p = smp[static_cast<std::size_t>(o) * kSamples * kSamples + s];
+                const double dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
+                inside += dx * dx + dy * dy + dz * dz < r2;
+              }
+              if (inside > 0) inside_of[o] += inside;
             }
-            if (inside > 0) row.emplace_back(o, inside);
           }
-        }
+    }
+    // A fixed (element) order: the sums do not depend on the buckets.
+    std::vector<std::pair<int, int>> row(inside_of.begin(), inside_of.end());
     if (row.empty()) row.emplace_back(static_cast<int>(e), 1);
-    std::sort(row.begin(), row.end()); // a fixed order: the sums do not depend on the buckets
     double total = 0;
     for (const auto& r : row) total += r.second;
     for (const auto& [o, n] : row) {

@@ -21,10 +21,12 @@ struct NonlocalWeights {
 
 /// Weights for quads (node indices into x, y, z): each element is sampled at 4 x 4 points of
 /// its bilinear map, a sample counting for its element when within `radius_m` of the centroid
-/// of e. An element whose own samples all lie outside gets itself alone (w = 1).
+/// of e. An element whose own samples all lie outside gets itself alone (w = 1). `mirror`: x = 0
+/// and y = 0 are symmetry planes of the model; an element's mirror images count for it.
 NonlocalWeights nonlocal_weights(std::span<const std::array<int, 4>> quads,
                                  std::span<const double> x, std::span<const double> y,
-                                 std::span<const double> z, double radius_m);
+                                 std::span<const double> z, double radius_m,
+                                 std::array<bool, 2> mirror = {false, false});
 
 /// avg[e * npt + k] = sum_j w_ej m[j * npt + k] / sum_j w_ej over the elements j that are not
 /// eroded, for elements [e0, e1) (an eroded element keeps its value). Each row is a gather in a

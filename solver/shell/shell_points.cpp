@@ -16,11 +16,15 @@ void ShellSolver::init_points(const std::vector<double>& size0) {
   fabric_state_.resize(np);
   for (std::size_t e = 0; e < ne; ++e)
     fabric58_set_element_size(fabric_model_, fabric_state_, e * npt_, npt_, size0[e]);
-  if (!(options_.nonlocal_radius_m > 0.0)) return;
-  if (material_.fabric.regularization != Fabric58Regularization::none)
+  const bool card_nl = material_.fabric.regularization == Fabric58Regularization::nonlocal;
+  const double radius = options_.nonlocal_radius_m > 0.0
+                            ? options_.nonlocal_radius_m
+                            : (card_nl ? material_.fabric.nonlocal_radius_m : 0.0);
+  if (!(radius > 0.0)) return;
+  if (material_.fabric.regularization == Fabric58Regularization::crack_band)
     throw InputError("", 0, "target.resolved.regularization",
                      "nonlocal erosion replaces the crack band: set regularization = \"none\"");
-  nonlocal_ = nonlocal_weights(quads_, x0_, y0_, z0_, options_.nonlocal_radius_m);
+  nonlocal_ = nonlocal_weights(quads_, x0_, y0_, z0_, radius, options_.symmetry_planes);
   fabric_state_.eps_nl.assign(np, 0.0);
   fabric_model_.nonlocal = true;
 }

@@ -73,8 +73,12 @@ struct ShellOptions {
   int parallel_min = 2048;
   HourglassParams hourglass;
   /// > 0: fabric58 erosion on the effective strain averaged over a disk of this radius
-  /// (nonlocal erosion, docs/fabric58.md); needs the card's regularization = "none".
+  /// (nonlocal erosion, docs/fabric58.md); needs the card's regularization = "none". The card's
+  /// regularization = "nonlocal" sets it from its nonlocal_radius_m.
   double nonlocal_radius_m = 0.0;
+  /// Mirror planes of a symmetric model (x = 0, y = 0): the nonlocal disk sees the mirrored
+  /// elements, and boundary springs skip the edges on the planes (docs/coupling.md, "Symmetry").
+  std::array<bool, 2> symmetry_planes{false, false};
 };
 
 /// Pressure (or traction per area) on the elements. Positive pressure pushes along -n (n the

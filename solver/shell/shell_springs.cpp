@@ -17,8 +17,9 @@ namespace si::shell {
 using detail::cross;
 using detail::dot3;
 
-void ShellSolver::add_springs(const std::string& name, std::span<const int> nodes,
-                              const SpringConfig& cfg) {
+namespace {
+
+void check_springs(const SpringConfig& cfg) {
   const bool friction = cfg.model == "friction";
   if (!friction && cfg.model != "per_node")
     throw InputError("", 0, "springs.model",
@@ -30,29 +31,60 @@ void ShellSolver::add_springs(const std::string& name, std::span<const int> node
     throw InputError("", 0, "springs",
                      "friction springs need friction_coefficient, clamp_line_load_N_m, "
                      "slip_at_yield_m > 0 and clamped_faces >= 1");
-  SpringSet set{name, springs_.size(), 0};
-  // trib: the edge length the spring stands for (friction model: the clamp it represents).
-  auto add = [&](int n, double dx, double dy, double dz, double trib) {
-    const double fy =
-        friction ? cfg.clamped_faces * cfg.friction_coefficient * cfg.clamp_line_load_N_m * trib
-                 : cfg.yield_force_N;
-    const double k = friction ? fy / cfg.slip_at_yield_m : cfg.stiffness_N_m;
-    springs_.push_back({n, dx, dy, dz, k, fy});
-  };
-  // Boundary edges (used by one element): their in-plane normals give the spring directions,
-  // half their lengths the tributary length of each end node.
+}
+
+/// Free edges (used by one element) that do not lie on a symmetry plane, (a < b) -> element.
+template <class OnPlane>
+std::map<std::pair<int, int>, int> free_edges(const std::vector<std::array<int, 4>>& quads,
+                                              OnPlane on_plane) {
   std::map<std::pair<int, int>, std::pair<int, int>> edges; // -> (count, element)
-  for (std::size_t e = 0; e < quads_.size(); ++e)
+  for (std::size_t e = 0; e < quads.size(); ++e)
     for (int i = 0; i < 4; ++i) {
-      int a = quads_[e][i], b = quads_[e][(i + 1) % 4];
+      int a = quads[e][i], b = quads[e][(i + 1) % 4];
       auto& v = edges[{std::min(a, b), std::max(a, b)}];
       ++v.first;
       v.second = static_cast<int>(e);
     }
+  std::map<std::pair<int, int>, int> out;
+  for (const auto& [k, v] : edges) {
+    const bool on = (on_plane(k.first, 0) && on_plane(k.second, 0)) ||
+                    (on_plane(k.first, 1) && on_plane(k.second, 1));
+    if (v.first == 1 && !on) out.emplace(k, v.second);
+  }
+  return out;
+}
+
+} // namespace
+
+void ShellSolver::add_springs(const std::string& name, std::span<const int> nodes,
+                              const SpringConfig& cfg) {
+  check_springs(cfg);
+  const bool friction = cfg.model == "friction";
+  SpringSet set{name, springs_.size(), 0};
+  // A symmetric model holds half of a node on a symmetry plane (a quarter at the corner of
+  // two): its per-node spring is scaled to match; the friction model's tributary length does
+  // that by itself, since the edges on the planes are not clamped edges.
+  double size = 0;
+  for (std::size_t i = 0; i < x0_.size(); ++i)
+    size = std::max({size, std::abs(x0_[i]), std::abs(y0_[i]), std::abs(z0_[i])});
+  const auto on_plane = [&](int n, int axis) {
+    return options_.symmetry_planes[axis] && std::abs(axis == 0 ? x0_[n] : y0_[n]) <= 1e-9 * size;
+  };
+  // trib: the edge length the spring stands for (friction model: the clamp it represents).
+  auto add = [&](int n, double dx, double dy, double dz, double trib) {
+    const double share = (on_plane(n, 0) ? 0.5 : 1.0) * (on_plane(n, 1) ? 0.5 : 1.0);
+    const double fy =
+        friction ? cfg.clamped_faces * cfg.friction_coefficient * cfg.clamp_line_load_N_m * trib
+                 : cfg.yield_force_N * share;
+    const double k = friction ? fy / cfg.slip_at_yield_m : cfg.stiffness_N_m * share;
+    springs_.push_back({n, dx, dy, dz, k, fy});
+  };
+  // Boundary edges: their in-plane normals give the spring directions, half their lengths the
+  // tributary length of each end node.
+  const auto edges = free_edges(quads_, on_plane);
   if (cfg.directions == "xyz") {
     std::map<int, double> trib;
-    for (const auto& [k, v] : edges) {
-      if (v.first != 1) continue;
+    for (const auto& [k, elem] : edges) {
       const double dx = x0_[k.second] - x0_[k.first], dy = y0_[k.second] - y0_[k.first],
                    dz = z0_[k.second] - z0_[k.first];
       const double half = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -68,9 +100,8 @@ void ShellSolver::add_springs(const std::string& name, std::span<const int> node
     }
   } else if (cfg.directions == "inplane") {
     std::map<int, std::vector<std::array<double, 4>>> normals; // direction and half edge length
-    for (const auto& [k, v] : edges) {
-      if (v.first != 1) continue;
-      const auto& q = quads_[v.second];
+    for (const auto& [k, elem] : edges) {
+      const auto& q = quads_[elem];
       double r31[3], r42[3], n3[3], t[3], d[3];
       for (int c = 0; c < 3; ++c) {
         const auto& X = c == 0 ? x0_ : (c == 1 ? y0_ : z0_);

@@ -2,7 +2,9 @@
 
 #include "io/case_file.hpp"
 
+#include <gtest/gtest.h>
 #include <string>
+#include <variant>
 
 namespace si::driver::test {
 
@@ -20,6 +22,17 @@ Case tiny_plate_case() {
   c.euler.back_margin_m = 0.04;
   c.euler.front_margin_m = 0.01;
   return c;
+}
+
+double summary_number(const Summary& s, const std::string& key) {
+  for (const auto& [k, v] : s.entries)
+    if (k == key) {
+      if (const auto* d = std::get_if<double>(&v)) return *d;
+      if (const auto* l = std::get_if<long long>(&v)) return static_cast<double>(*l);
+      if (const auto* b = std::get_if<bool>(&v)) return *b ? 1.0 : 0.0;
+    }
+  ADD_FAILURE() << "no summary key " << key;
+  return 0;
 }
 
 } // namespace si::driver::test

@@ -35,14 +35,7 @@ RunResult run(const Case& c, double precut_radius_m = 0) {
 }
 
 double num(const Summary& s, const std::string& key) {
-  for (const auto& [k, v] : s.entries)
-    if (k == key) {
-      if (const auto* d = std::get_if<double>(&v)) return *d;
-      if (const auto* l = std::get_if<long long>(&v)) return static_cast<double>(*l);
-      if (const auto* b = std::get_if<bool>(&v)) return *b ? 1.0 : 0.0;
-    }
-  ADD_FAILURE() << "no summary key " << key;
-  return 0;
+  return test::summary_number(s, key);
 }
 
 std::string str(const Summary& s, const std::string& key) {

@@ -387,3 +387,66 @@ TEST(GmshSession, ConcurrentBuildersGiveTheSerialResult) {
 }
 
 } // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Symmetric parts: the quarter plate is the x, y >= 0 quarter of the whole mesh, node for node,
+// with the symmetry planes as node sets and the probes mirrored in; an odd count across a plane
+// is refused, naming the key to change.
+TEST(Symmetric, QuarterPlateIsTheWholeMeshsQuarter) {
+  const auto full = si::meshing::make_plate(plate_cfg(10));
+  const auto q = si::meshing::make_target(plate_cfg(10), si::Symmetry::quarter);
+  ASSERT_EQ(q.num_elements(), 25u);
+  EXPECT_EQ(q.num_nodes(), 36u);
+  EXPECT_NEAR(total_area(q), 0.25 * total_area(full), 1e-14);
+  for (std::size_t i = 0; i < q.num_nodes(); ++i) {
+    EXPECT_GE(q.x[i], 0.0);
+    EXPECT_GE(q.y[i], 0.0);
+  }
+  const double h = 0.5 * 0.6096;
+  const auto& sx = set(q, "symmetry_x").nodes;
+  const auto& sy = set(q, "symmetry_y").nodes;
+  EXPECT_EQ(sx.size(), 6u);
+  EXPECT_EQ(sy.size(), 6u);
+  for (int i : sx) EXPECT_EQ(q.x[i], 0.0);
+  for (int i : sy) EXPECT_EQ(q.y[i], 0.0);
+  // edge_all keeps the clamped edges x = h and y = h only (11 nodes); edge_xmin is gone.
+  const auto& all = set(q, "edge_all").nodes;
+  EXPECT_EQ(all.size(), 11u);
+  for (int i : all) EXPECT_TRUE(std::abs(q.x[i] - h) < 1e-12 || std::abs(q.y[i] - h) < 1e-12);
+  EXPECT_EQ(q.find_set("edge_xmin"), nullptr);
+  // Probes: the whole mesh's, mirrored (edge middle (-h, 0) -> (h, 0); the corner far away).
+  const int mid = single_node(q, "probe_edge_middle");
+  EXPECT_NEAR(q.x[mid], h, 1e-12);
+  EXPECT_NEAR(q.y[mid], 0.0, 1e-12);
+  EXPECT_NEAR(norm(P(q, single_node(q, "probe_far"))), h * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(norm(P(q, single_node(q, "probe_near"))), h, 1e-12);
+  // Fibres and orientation carry over: +x fibres, +z normals.
+  for (std::size_t e = 0; e < q.num_elements(); ++e) EXPECT_NEAR(q.fibre[e][0], 1.0, 1e-12);
+  const auto half = si::meshing::make_target(plate_cfg(10), si::Symmetry::half);
+  EXPECT_EQ(half.num_elements(), 50u);
+  EXPECT_EQ(half.find_set("symmetry_y"), nullptr);
+}
+
+TEST(Symmetric, OddCountsAcrossAPlaneAreRefused) {
+  try {
+    si::meshing::make_target(plate_cfg(7), si::Symmetry::quarter);
+    FAIL() << "no error";
+  } catch (const si::InputError& e) {
+    EXPECT_EQ(e.key(), "euler.symmetry");
+    EXPECT_NE(std::string(e.what()).find("target.elements_per_side"), std::string::npos)
+        << e.what();
+  }
+  // The paper's ring (318 x 73): even around, odd along the axis -> half only.
+  si::TargetConfig ring;
+  ring.kind = si::TargetKind::half_ring;
+  try {
+    si::meshing::make_target(ring, si::Symmetry::quarter);
+    FAIL() << "no error";
+  } catch (const si::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("target.axial_elements"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"half\""), std::string::npos) << e.what();
+  }
+  const auto half = si::meshing::make_target(ring, si::Symmetry::half);
+  EXPECT_EQ(half.num_elements(), 159u * 73u);
+  EXPECT_EQ(set(half, "symmetry_x").nodes.size(), 74u);
+}

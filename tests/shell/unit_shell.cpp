@@ -388,3 +388,38 @@ TEST(ShellUnit, NonlocalWeightsAverageOverTheSameDisk) {
   si::shell::nonlocal_average(w200, eroded, 1, m, avg, e, e + 1);
   EXPECT_NEAR(avg[e], 0.03, 1e-17);
 }
+
+// Nonlocal averaging on a quarter model with its mirror planes equals the whole mesh's average:
+// a field symmetric about x = 0 and y = 0, averaged over a 25 mm disk (several elements), on the
+// 20 x 20 whole plate and on its 10 x 10 quarter with mirrors. Without the mirrors the disks of
+// the elements along the planes are cut, and the averages there differ.
+TEST(ShellUnit, NonlocalMirrorPlanesGiveTheWholeMeshsAverage) {
+  const double a = 0.3, r = 0.025;
+  const si::ShellMesh full = si::shell::structured_rectangle(-a, -a, 2 * a, 2 * a, 20, 20);
+  const si::ShellMesh quarter = si::shell::structured_rectangle(0, 0, a, a, 10, 10);
+  const auto field = [](const si::ShellMesh& m, std::size_t e) {
+    double cx = 0, cy = 0;
+    for (int n : m.quads[e]) cx += 0.25 * m.x[n], cy += 0.25 * m.y[n];
+    return std::exp(-(cx * cx + 2 * cy * cy) / 0.01) + 0.1 * std::abs(cx); // symmetric
+  };
+  const auto averaged = [&](const si::ShellMesh& m, std::array<bool, 2> mirror) {
+    const auto W = si::shell::nonlocal_weights(m.quads, m.x, m.y, m.z, r, mirror);
+    std::vector<double> f(m.num_elements()), avg(m.num_elements());
+    for (std::size_t e = 0; e < f.size(); ++e) f[e] = field(m, e);
+    std::vector<std::uint8_t> eroded(f.size(), 0);
+    si::shell::nonlocal_average(W, eroded, 1, f, avg, 0, f.size());
+    return avg;
+  };
+  const auto whole = averaged(full, {false, false});
+  const auto mirrored = averaged(quarter, {true, true});
+  const auto cut = averaged(quarter, {false, false});
+  double worst = 0, worst_cut = 0;
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 10; ++i) {
+      const double w = whole[static_cast<std::size_t>((j + 10) * 20 + i + 10)];
+      worst = std::max(worst, std::abs(mirrored[static_cast<std::size_t>(j * 10 + i)] - w));
+      worst_cut = std::max(worst_cut, std::abs(cut[static_cast<std::size_t>(j * 10 + i)] - w));
+    }
+  EXPECT_LT(worst, 1e-14);
+  EXPECT_GT(worst_cut, 1e-2); // the test can tell
+}
