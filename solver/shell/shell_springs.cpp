@@ -174,6 +174,14 @@ void ShellSolver::update_springs() {
 std::vector<std::string> ShellSolver::material_notes() const {
   if (material_.kind != MaterialKind::fabric58) return {};
   std::vector<std::string> notes = fabric_model_.warnings;
+  if (fabric_model_.nonlocal && !quads_.empty()) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "fabric58 nonlocal erosion: effective strain averaged over %.3g elements per "
+                  "disk on average (docs/fabric58.md)",
+                  static_cast<double>(nonlocal_.elem.size()) / static_cast<double>(quads_.size()));
+    notes.emplace_back(buf);
+  }
   if (!fabric_model_.regularized) return notes;
   const auto& b = fabric_state_.band;
   if (b.empty()) return notes;

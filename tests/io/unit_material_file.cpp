@@ -138,6 +138,14 @@ TEST(MaterialFile, BadValuesAreInputErrorsWithLineAndAcceptedRange) {
                      "card.toml", 20, "material.regularization", {"\"crack_band\""});
   expect_input_error([&] { si::io::load_fabric58(write_card("h_ref_m = 0.0")); }, "card.toml", 20,
                      "material.h_ref_m", {"> 0"});
+  expect_input_error([&] { si::io::load_fabric58(write_card("nonlocal_radius_m = -0.01")); },
+                     "card.toml", 20, "material.nonlocal_radius_m", {"> 0"});
+  // Nonlocal erosion: read, and the radius kept; it averages the effective strain only.
+  const auto nl = si::io::load_fabric58(
+      write_card("regularization = \"nonlocal\"\nnonlocal_radius_m = 0.015\nerosion = "
+                 "\"effective_strain\"\nerods = 0.05"));
+  EXPECT_EQ(nl.regularization, si::Fabric58Regularization::nonlocal);
+  EXPECT_EQ(nl.nonlocal_radius_m, 0.015);
   expect_input_error([&] { si::io::load_fabric58(write_card("slims = 2.0")); }, "card.toml", 20,
                      "material.slims", {"in [0, 1]"});
   expect_input_error([&] { si::io::load_fabric58(write_card("erosion = \"max\"")); }, "card.toml",

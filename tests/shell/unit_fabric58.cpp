@@ -555,3 +555,18 @@ TEST(Fabric58, NonlocalErosionComparesTheAveragedStrain) {
   update(md, st, {0.5 * lim, 0.0, 0.0});
   EXPECT_EQ(st.failed[0], 1); // the neighbourhood fails it, whatever its own strain
 }
+
+// The card key: regularization = "nonlocal" needs the effective-strain criterion and a radius.
+TEST(Fabric58, NonlocalCardNeedsEffectiveStrainAndARadius) {
+  Fabric58 c;
+  c.erods = 0.05;
+  c.regularization = si::Fabric58Regularization::nonlocal;
+  c.erosion = si::Fabric58Erosion::maximum_strain;
+  EXPECT_THROW(si::shell::prepare_fabric58(c), si::InputError);
+  c.erosion = si::Fabric58Erosion::effective_strain;
+  c.nonlocal_radius_m = 0.0;
+  EXPECT_THROW(si::shell::prepare_fabric58(c), si::InputError);
+  c.nonlocal_radius_m = 0.012;
+  const auto md = si::shell::prepare_fabric58(c);
+  EXPECT_FALSE(md.regularized); // no crack band: the post-peak branch is the card's
+}
