@@ -423,6 +423,15 @@ struct CoupledRunner {
                         en.external_work + ecpl;
     // The edge supports or springs (set_reaction: the symmetry planes' constraints are not in it).
     const double redge = sf * shell->set_reaction("edge_all")[2];
+    // Closest approach to erosion and its distance from the impact point (initial position).
+    const auto em = shell->erosion_measure_max();
+    double em_r = 0;
+    if (em.second >= 0) {
+      double cx = 0, cy = 0, cz = 0;
+      for (int n : shell->quads_[static_cast<std::size_t>(em.second)])
+        cx += 0.25 * shell->x0_[n], cy += 0.25 * shell->y0_[n], cz += 0.25 * shell->z0_[n];
+      em_r = std::sqrt(cx * cx + cy * cy + cz * cz);
+    }
     // One history row: each column's name and unit beside its value (the first row makes the
     // columns).
     append_row(hist, {
@@ -458,6 +467,8 @@ struct CoupledRunner {
                          {"residual_velocity", "m/s", residual_velocity()},
                          {"mass_through_fraction", "1", mass_through / mass0},
                          {"mass_leaked_fraction", "1", g.leaked_kg / mass0},
+                         {"erosion_measure_max", "1", em.first},
+                         {"erosion_measure_max_r", "m", em_r},
                      });
     leak_max = std::max(leak_max, g.leaked_kg / mass0);
   }

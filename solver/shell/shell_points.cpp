@@ -29,6 +29,19 @@ void ShellSolver::init_points(const std::vector<double>& size0) {
   fabric_model_.nonlocal = true;
 }
 
+std::pair<double, long long> ShellSolver::erosion_measure_max() const {
+  if (material_.kind != MaterialKind::fabric58) return {0.0, -1};
+  const auto& m = fabric_model_.nonlocal ? fabric_state_.eps_nl : fabric_state_.eps_eff;
+  double best = 0;
+  long long where = -1;
+  for (std::size_t e = 0; e < eroded_.size(); ++e) {
+    if (eroded_[e]) continue;
+    for (int k = 0; k < npt_; ++k)
+      if (m[e * npt_ + k] > best) best = m[e * npt_ + k], where = static_cast<long long>(e);
+  }
+  return {best, where};
+}
+
 void ShellSolver::finish_forces(long long bad, double dtmin) {
   if (bad >= 0)
     throw SolverError("shell element " + std::to_string(bad) +

@@ -143,6 +143,10 @@ public:
   double stable_dt() const { return dt_next_; }
   Energies energies() const;
   std::size_t eroded_count() const;
+  /// Largest effective strain the erosion criterion compares (the disk average under nonlocal
+  /// erosion, else the point's own, before any crack-band stretch) over the points of elements
+  /// not eroded, and its element (-1 when none): how close the target is to erosion.
+  std::pair<double, long long> erosion_measure_max() const;
   /// Notes on the fabric law for the run log: the card's warnings (raised strains, ...) and, with
   /// the crack band, the element size range against h_ref and the snap-back limit.
   std::vector<std::string> material_notes() const;

@@ -423,3 +423,27 @@ TEST(ShellUnit, NonlocalMirrorPlanesGiveTheWholeMeshsAverage) {
   EXPECT_LT(worst, 1e-14);
   EXPECT_GT(worst_cut, 1e-2); // the test can tell
 }
+
+// erosion_measure_max: the largest effective strain over the points of intact elements (what
+// ERODS is compared with), and its element; an eroded element drops out.
+TEST(ShellUnit, ErosionMeasureMaxIsTheLargestIntactPointStrain) {
+  const si::ShellMesh m = si::shell::structured_rectangle(0, 0, 0.1, 0.1, 4, 4);
+  si::shell::ShellSection sec;
+  sec.thickness_m = 0.003;
+  sec.layer_angles_deg = {0, 0};
+  si::shell::ShellMaterial mat;
+  mat.kind = si::shell::MaterialKind::fabric58;
+  si::shell::ShellSolver s(m, sec, mat, {});
+  EXPECT_EQ(s.erosion_measure_max().first, 0.0);
+  auto& e = s.fabric_state_.eps_eff; // public state (docs/shell.md)
+  for (std::size_t p = 0; p < e.size(); ++p) e[p] = 1e-3 * static_cast<double>(p % 7);
+  e[2 * 5 + 1] = 0.04; // element 5, second point
+  e[2 * 9] = 0.03;     // element 9
+  auto [v, where] = s.erosion_measure_max();
+  EXPECT_EQ(v, 0.04);
+  EXPECT_EQ(where, 5);
+  s.eroded_[5] = 1;
+  std::tie(v, where) = s.erosion_measure_max();
+  EXPECT_EQ(v, 0.03);
+  EXPECT_EQ(where, 9);
+}
