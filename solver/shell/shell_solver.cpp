@@ -640,7 +640,8 @@ void ShellSolver::compute_forces(double dt) {
 #pragma omp for schedule(static)
       for (long long e = 0; e < static_cast<long long>(ne); ++e)
         nonlocal_average(nonlocal_, eroded_, npt, fabric_state_.eps_eff, fabric_state_.eps_nl,
-                         static_cast<std::size_t>(e), static_cast<std::size_t>(e) + 1);
+                         static_cast<std::size_t>(e), static_cast<std::size_t>(e) + 1,
+                         fabric_state_.failed);
     }
     // Gather per node in the fixed adjacency order: race-free and thread-count independent.
     const long long nn = static_cast<long long>(nx_.size());

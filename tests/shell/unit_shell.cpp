@@ -447,3 +447,25 @@ TEST(ShellUnit, ErosionMeasureMaxIsTheLargestIntactPointStrain) {
   EXPECT_EQ(v, 0.03);
   EXPECT_EQ(where, 9);
 }
+
+// Local completion: once a point of an element has failed, the element's other points compare
+// their own strain (if larger than the average), so a half-failed element cannot survive
+// crushed while its neighbourhood's average stays low.
+TEST(ShellUnit, NonlocalFailureCompletesOnTheLocalStrain) {
+  si::shell::NonlocalWeights W;
+  W.ptr = {0, 2, 4};
+  W.elem = {0, 1, 0, 1};
+  W.w = {0.5, 0.5, 0.5, 0.5};
+  const std::vector<std::uint8_t> eroded(2, 0);
+  const std::vector<double> m{0.2, 0.01, 0.0, 0.0}; // element 0: points 0.2 and 0.01
+  std::vector<double> avg(4, 0.0);
+  std::vector<std::uint8_t> failed(4, 0);
+  si::shell::nonlocal_average(W, eroded, 2, m, avg, 0, 2, failed);
+  EXPECT_DOUBLE_EQ(avg[0], 0.1); // nothing failed: the plain average
+  EXPECT_DOUBLE_EQ(avg[1], 0.005);
+  failed[1] = 1; // element 0 has started to fail
+  si::shell::nonlocal_average(W, eroded, 2, m, avg, 0, 2, failed);
+  EXPECT_DOUBLE_EQ(avg[0], 0.2); // its own strain now, where larger
+  EXPECT_DOUBLE_EQ(avg[1], 0.01);
+  EXPECT_DOUBLE_EQ(avg[2], 0.1); // element 1 (nothing failed) keeps the average
+}
