@@ -54,7 +54,7 @@ ResourceEstimate estimate_resources(const Case& c) {
     const double npe =
         coupling::coupling_points_per_edge(c.coupling.points_per_edge, area, c.euler.cell_size_m);
     e.coupling_points =
-        static_cast<std::uint64_t>(std::min(1e18, static_cast<double>(shells) * npe * npe));
+        static_cast<std::uint64_t>(std::min(1e18, static_cast<double>(e.shells) * npe * npe));
   }
   if (c.output.frames && c.run.output_interval_s > 0) {
     // Coupled runs under the momentum rule end by kEndMaxTransits l / V0 at the latest (the

@@ -638,10 +638,9 @@ void ShellSolver::compute_forces(double dt) {
     // Nonlocal erosion: next step's averaged strains from this step's (one-step lag).
     if (fabric_model_.nonlocal) {
 #pragma omp for schedule(static)
-      for (long long e = 0; e < static_cast<long long>(ne); ++e)
-        nonlocal_average(nonlocal_, eroded_, npt, fabric_state_.eps_eff, fabric_state_.eps_nl,
-                         static_cast<std::size_t>(e), static_cast<std::size_t>(e) + 1,
-                         fabric_state_.failed);
+      for (std::size_t e = 0; e < ne; ++e)
+        nonlocal_average(nonlocal_, eroded_, npt, fabric_state_.eps_eff, fabric_state_.eps_nl, e,
+                         e + 1, fabric_state_.failed);
     }
     // Gather per node in the fixed adjacency order: race-free and thread-count independent.
     const long long nn = static_cast<long long>(nx_.size());

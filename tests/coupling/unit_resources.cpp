@@ -46,10 +46,16 @@ TEST(Resources, RejectedCasesWriteNothing) {
   EXPECT_EQ(refuse(tiny, "tiny"), std::make_pair(std::string("euler.cell_size_m"), true));
 }
 
-// The paper's plate: 62 x 62 x 48 cells, 100 x 100 shells with 3 x 3 points each; the memory
-// estimate is an upper bound of the measured 243 MB resident, within 1.5 x.
+// The paper's plate, whole: 62 x 62 x 48 cells, 100 x 100 shells with 3 x 3 points each; the
+// memory estimate is an upper bound of the measured 243 MB resident, within 1.5 x. The shipped
+// case is a quarter: 31 x 31 x 48 cells, 2,500 shells.
 TEST(Resources, EstimateCountsThePapersPlate) {
   Case c = shipped("plate_154");
+  const ResourceEstimate q = estimate_resources(c);
+  EXPECT_EQ(q.cells, 31u * 31u * 48u);
+  EXPECT_EQ(q.shells, 2500u);
+  EXPECT_EQ(q.coupling_points, 22500u);
+  c.euler.symmetry = Symmetry::none;
   const ResourceEstimate e = estimate_resources(c);
   EXPECT_EQ(e.cells, 62u * 62u * 48u);
   EXPECT_EQ(e.shells, 10000u);

@@ -66,8 +66,8 @@ TEST(CaseFile, Plate154HasThePaperValues) {
   EXPECT_EQ(c.target.elements_per_side, 100);
   EXPECT_EQ(c.target.resolved.ea, 45.02e9);
   EXPECT_EQ(c.target.resolved.xt, 799.8e6);
-  // Coupled runs model the whole target; the case says so (it used to say quarter, ignored).
-  EXPECT_EQ(c.euler.symmetry, si::Symmetry::none);
+  // The paper plate is run as a quarter (coupled runs honour the key since 2026-12-17).
+  EXPECT_EQ(c.euler.symmetry, si::Symmetry::quarter);
   const auto s = si::io::summarize(c);
   EXPECT_NEAR(s.projectile_mass_kg, 960.0 * std::numbers::pi * 0.035 * 0.035 * 0.127, 1e-12);
   EXPECT_NEAR(s.kinetic_energy_J, 0.5 * s.projectile_mass_kg * 154.0 * 154.0, 1e-9);
