@@ -62,9 +62,14 @@ std::string summary_comment(const si::Case& c) {
     const auto md = si::shell::prepare_fabric58(f);
     const char* names[] = {"fibre tension", "fibre compression", "matrix tension",
                            "matrix compression", "shear"};
-    out += fmt::format("#   fabric58: regularization {}, h_ref {:.4g} mm, element/h_ref {:.3f}\n",
-                       md.regularized ? "crack_band" : "none", 1e3 * f.h_ref_m,
-                       md.regularized ? s.target_element_size_m / f.h_ref_m : 1.0);
+    if (f.regularization == si::Fabric58Regularization::nonlocal)
+      out += fmt::format("#   fabric58: regularization nonlocal, disk radius {:.4g} mm, element "
+                         "{:.3g} mm\n",
+                         1e3 * f.nonlocal_radius_m, 1e3 * s.target_element_size_m);
+    else
+      out += fmt::format("#   fabric58: regularization {}, h_ref {:.4g} mm, element/h_ref {:.3f}\n",
+                         md.regularized ? "crack_band" : "none", 1e3 * f.h_ref_m,
+                         md.regularized ? s.target_element_size_m / f.h_ref_m : 1.0);
     for (int i = 0; i < si::shell::kNumFabric58Modes; ++i)
       out += fmt::format("#     {:<18} post-peak {:.4g} MJ/m^3, G_f {:.4g} kJ/m^2, "
                          "snap-back above h = {:.3g} mm\n",

@@ -202,6 +202,15 @@ TEST(CaseErrors, AsymmetricModelWithSymmetryIsRejected) {
         parse("[target]\nkind = \"half_ring\"\nimpact = \"side\"\n[euler]\nsymmetry = \"half\"\n");
       },
       "bad.toml", 5, "euler.symmetry", {"side impact"});
+  // A coupled target's mesh must have node lines on the planes (the paper's ring: 73 axial).
+  expect_input_error(
+      [] { parse("[target]\nkind = \"half_ring\"\n[euler]\nsymmetry = \"quarter\"\n"); },
+      "bad.toml", 4, "euler.symmetry", {"target.axial_elements = 73 is odd", "\"half\""});
+  expect_input_error(
+      [] {
+        parse("[target]\nkind = \"plate\"\nelements_per_side = 25\n[euler]\nsymmetry = \"half\"\n");
+      },
+      "bad.toml", 5, "euler.symmetry", {"target.elements_per_side = 25 is odd"});
   expect_input_error([] { parse("[target]\nlayers = 2\nlayer_angles_deg = [0.0, 60.0]\n"); },
                      "bad.toml", 0, "euler.symmetry",
                      {"60.0 deg is not a multiple of 90", "\"quarter\" (the default)"});
