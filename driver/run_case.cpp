@@ -106,44 +106,6 @@ std::shared_ptr<Frame> make_frame(const euler::EulerSolver& s, double t_shift) {
   return fr;
 }
 
-// Column indices of the history.
-struct Cols {
-  std::size_t t, tn, cyc, dt, p, pn, f, fn, imp, ke, ie, visc, hg, remap, bnd, etot, eerr, mgel,
-      mout, box, pz, wz, oz, dz, bal;
-};
-
-Cols add_columns(History& h, const std::string& gel) {
-  Cols c{};
-  c.t = h.add_column("time", "s");
-  c.tn = h.add_column("t_N", "1");
-  c.cyc = h.add_column("cycle", "1");
-  c.dt = h.add_column("dt", "s");
-  c.p = h.add_column("p_center", "Pa");
-  c.pn = h.add_column("P_N", "1");
-  c.f = h.add_column("wall_force", "N");
-  c.fn = h.add_column("F_N", "1");
-  c.imp = h.add_column("impulse", "N s");
-  c.ke = h.add_column("energy_kinetic", "J");
-  c.ie = h.add_column("energy_internal", "J");
-  c.visc = h.add_column("energy_viscous", "J");
-  c.hg = h.add_column("energy_hourglass", "J");
-  c.remap = h.add_column("energy_remap_ke", "J");
-  c.bnd = h.add_column("energy_boundary", "J");
-  c.etot = h.add_column("energy_total", "J");
-  c.eerr = h.add_column("energy_error_rel", "1");
-  c.mgel = h.add_column("mass_" + gel, "kg");
-  c.mout = h.add_column("mass_outflow", "kg");
-  c.box = h.add_column("active_cells", "1");
-  // z-momentum balance (full-model equivalents; negative = towards the plate):
-  // m V0 = gelatin + wall impulse + outflow + discarded; the last column is its relative error.
-  c.pz = h.add_column("momentum_z_gelatin", "N s");
-  c.wz = h.add_column("momentum_z_walls", "N s");
-  c.oz = h.add_column("momentum_z_outflow", "N s");
-  c.dz = h.add_column("momentum_z_discarded", "N s");
-  c.bal = h.add_column("momentum_balance_rel", "1");
-  return c;
-}
-
 struct Runner {
   const Case& cs;
   RunObserver& obs;
@@ -151,7 +113,7 @@ struct Runner {
   RigidPlateModel model;
   std::unique_ptr<euler::EulerSolver> solver;
   History hist;
-  Cols col{};
+  std::string mass_col; ///< "mass_<gelatin material>"
   double rho0 = 0, v0 = 0, area = 0, length = 0, mass_full = 0, e0 = 0;
   double last_imp = 0, impulse = 0, t_shift = 0;
   double peak_force = 0;
@@ -178,7 +140,7 @@ struct Runner {
     solver->initialise();
     mass_full = solver->total_mass(0) * model.symmetry_factor;
     e0 = solver->kinetic_energy() + solver->internal_energy();
-    col = add_columns(hist, model.materials[0].name);
+    mass_col = "mass_" + model.materials[0].name;
     record();
   }
 
@@ -211,31 +173,37 @@ struct Runner {
     const double pz = s.momentum()[2] * sf, wz = T.wall_impulse_N_s[2] * sf,
                  oz = T.outflow_momentum_N_s[2] * sf, dz = T.discarded_momentum_N_s[2] * sf;
     const double mv0 = -mass_full * v0;
-    hist.append({t,
-                 t * v0 / length,
-                 static_cast<double>(s.cycle()),
-                 s.last_dt(),
-                 p,
-                 p / q,
-                 force,
-                 force / (q * area),
-                 imp,
-                 s.kinetic_energy() * sf,
-                 s.internal_energy() * sf,
-                 T.viscous_work_J * sf,
-                 T.hourglass_work_J * sf,
-                 T.remap_ke_J * sf,
-                 T.boundary_energy_J * sf,
-                 et * sf,
-                 (et - e0) / e0,
-                 s.total_mass(0) * sf,
-                 T.outflow_mass_kg[0] * sf,
-                 static_cast<double>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]),
-                 pz,
-                 wz,
-                 oz,
-                 dz,
-                 (pz + wz + oz + dz - mv0) / std::abs(mv0)});
+    // One history row, names and units beside the values (the first row makes the columns).
+    // The z-momentum balance (full-model equivalents; negative = towards the plate):
+    // m V0 = gelatin + wall impulse + outflow + discarded; the last column is its relative error.
+    append_row(hist, {
+                         {"time", "s", t},
+                         {"t_N", "1", t * v0 / length},
+                         {"cycle", "1", static_cast<double>(s.cycle())},
+                         {"dt", "s", s.last_dt()},
+                         {"p_center", "Pa", p},
+                         {"P_N", "1", p / q},
+                         {"wall_force", "N", force},
+                         {"F_N", "1", force / (q * area)},
+                         {"impulse", "N s", imp},
+                         {"energy_kinetic", "J", s.kinetic_energy() * sf},
+                         {"energy_internal", "J", s.internal_energy() * sf},
+                         {"energy_viscous", "J", T.viscous_work_J * sf},
+                         {"energy_hourglass", "J", T.hourglass_work_J * sf},
+                         {"energy_remap_ke", "J", T.remap_ke_J * sf},
+                         {"energy_boundary", "J", T.boundary_energy_J * sf},
+                         {"energy_total", "J", et * sf},
+                         {"energy_error_rel", "1", (et - e0) / e0},
+                         {mass_col.c_str(), "kg", s.total_mass(0) * sf},
+                         {"mass_outflow", "kg", T.outflow_mass_kg[0] * sf},
+                         {"active_cells", "1",
+                          static_cast<double>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])},
+                         {"momentum_z_gelatin", "N s", pz},
+                         {"momentum_z_walls", "N s", wz},
+                         {"momentum_z_outflow", "N s", oz},
+                         {"momentum_z_discarded", "N s", dz},
+                         {"momentum_balance_rel", "1", (pz + wz + oz + dz - mv0) / std::abs(mv0)},
+                     });
   }
 
   template <class OnFrame>
