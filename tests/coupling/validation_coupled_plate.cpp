@@ -1,8 +1,10 @@
-// Coarse coupled plate runs (plate_154_coarse.toml at 100 and 200 m/s, 1.4 ms): energy balance to
+// Coarse coupled plate runs (plate_154_coarse.toml at 100 and 250 m/s, 1.4 ms): energy balance to
 // 1e-3, and the physics of the two sides of the threshold. At 100 m/s the plate holds (no
-// erosion, no hole) and takes most of the projectile's momentum (measured 0.86 m V0); at 200 m/s
-// it is perforated (measured 12 eroded elements of 30 mm: at least the 2 x 2 the 70 mm projectile
-// needs, at most 40) and takes little of it (measured 0.20 m V0) because the gelatin goes through.
+// erosion, no hole) and takes most of the projectile's momentum (measured 0.86 m V0); at 250 m/s
+// it is perforated (measured 8 eroded elements of 30 mm with the nonlocal card: at least the
+// 2 x 2 the 70 mm projectile needs, at most 40) and takes little of it (measured 0.38 m V0)
+// because the gelatin goes through. (With the nonlocal card the 30 mm shells, larger than its
+// 12 mm disk, hold at 200 m/s: the coarse threshold is 200-250 m/s, docs/threshold.md.)
 // Prints the observables for the report.
 // Set SI_COUPLED_VELOCITIES="100,154,200" to choose velocities; SI_COUPLED_ELEMENTS (per side),
 // SI_COUPLED_CELL_M (Euler cell) and SI_COUPLED_DT_SAFETY override the case (resolution study),
@@ -32,7 +34,7 @@ double num(const Summary& s, const std::string& k) {
 }
 
 TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
-  std::vector<double> vs{100, 200};
+  std::vector<double> vs{100, 250};
   if (const char* env = std::getenv("SI_COUPLED_VELOCITIES")) {
     vs.clear();
     std::stringstream ss(env);
@@ -96,7 +98,7 @@ TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
       EXPECT_LT(num(S, "penetration.mass_through_fraction"), 1e-3);
       EXPECT_GT(ratio, 0.75);
       EXPECT_LT(ratio, 1.05);
-    } else if (v == 200) {
+    } else if (v == 250) {
       EXPECT_EQ(num(S, "penetrated"), 1);
       EXPECT_GE(num(S, "eroded_elements"), 4);
       EXPECT_LE(num(S, "eroded_elements"), 40);

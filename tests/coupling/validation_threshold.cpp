@@ -1,7 +1,7 @@
 // Penetration-threshold searches on the coupled targets (label validation: minutes). Default:
-// coarse flat plate (plate_154_coarse.toml) between 90 and 200 m/s to 5 m/s. Environment:
+// coarse flat plate (plate_154_coarse.toml) between 90 and 260 m/s to 5 m/s. Environment:
 //   SI_THRESHOLD_CASE     case file under resources/cases (default plate_154_coarse.toml)
-//   SI_THRESHOLD_FROM / SI_THRESHOLD_TO / SI_THRESHOLD_TOL   m/s (default 90 / 200 / 5)
+//   SI_THRESHOLD_FROM / SI_THRESHOLD_TO / SI_THRESHOLD_TOL   m/s (default 90 / 260 / 5)
 //   SI_THRESHOLD_ELEMENTS elements per side of a plate (resolution study)
 //   SI_THRESHOLD_RING     half-ring elements "CIRCxAXIAL" (resolution study)
 //   SI_THRESHOLD_CELL_M   Euler cell size, m
@@ -42,7 +42,7 @@ TEST(ThresholdValidation, BisectionOnCoupledRuns) {
   }
   if (const double h = env_or("SI_THRESHOLD_CELL_M", 0); h > 0)
     c.euler.cell_size_m = h, c.name += "_h" + std::to_string(static_cast<int>(h * 1e4 + 0.5));
-  const double lo = env_or("SI_THRESHOLD_FROM", 90), hi = env_or("SI_THRESHOLD_TO", 200),
+  const double lo = env_or("SI_THRESHOLD_FROM", 90), hi = env_or("SI_THRESHOLD_TO", 260),
                tol = env_or("SI_THRESHOLD_TOL", 5);
   RunObserver obs;
   const auto dir = std::filesystem::path(SI_BINARY_DIR) / "threshold_runs" / c.name;
