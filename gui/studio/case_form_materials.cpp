@@ -55,6 +55,7 @@ const FabricField kFabric[] = {
     {"efail22c", &si::Fabric58::efail22c, "ε_fail 22c [-] (0 = ERODS)", 1, 5},
     {"efail12", &si::Fabric58::efail12, "γ_fail 12 [-] (0 = ERODS)", 1, 5},
     {"h_ref_m", &si::Fabric58::h_ref_m, "Crack-band h_ref [mm]", 1e3, 4},
+    {"nonlocal_radius_m", &si::Fabric58::nonlocal_radius_m, "Nonlocal disk radius [mm]", 1e3, 4},
 };
 
 struct GruneisenField {
@@ -105,7 +106,7 @@ void CaseForm::build_material_groups(QVBoxLayout* top) {
             {"-1 faceted", "0 unidirectional", "+1 smooth"});
   add_combo(tf, kT + "erosion", tr("Erosion criterion"), {"maximum_strain", "effective_strain"});
   add_combo(tf, kT + "post_peak", tr("After the peak"), {"softening", "drop"});
-  add_combo(tf, kT + "regularization", tr("Regularisation"), {"none", "crack_band"});
+  add_combo(tf, kT + "regularization", tr("Regularisation"), {"none", "crack_band", "nonlocal"});
   top->addWidget(tbox);
 }
 

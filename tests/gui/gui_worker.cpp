@@ -254,10 +254,10 @@ TEST(CasePreview, ShowsTheRunsGrid) {
     const double h = g.spacing[0];
     const double cyl = std::numbers::pi * 0.25 * c.projectile.diameter_m * c.projectile.diameter_m *
                        c.projectile.length_m;
-    const double sym =
-        c.target.kind == si::TargetKind::rigid_plate && c.euler.symmetry == si::Symmetry::quarter
-            ? 0.25
-            : 1.0;
+    // The modelled part: coupled runs honour the symmetry too (the paper plate is a quarter).
+    const double sym = c.euler.symmetry == si::Symmetry::quarter ? 0.25
+                       : c.euler.symmetry == si::Symmetry::half  ? 0.5
+                                                                 : 1.0;
     EXPECT_NEAR(filled * h * h * h / (sym * cyl), 1.0, 0.15) << name;
   }
 }
