@@ -55,7 +55,7 @@ struct RenderOptions {
   int frame = -1;
   double time = -1;
   int component = -1;
-  bool no_gelatin = false, show_eroded = false;
+  bool no_gelatin = false, show_eroded = false, no_mirror = false;
 };
 
 /// The frames to draw: all (--sequence), the nearest to --time, --frame, or the last.
@@ -106,6 +106,9 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-gelatin", opt->no_gelatin, "leave out the gelatin surface");
   cmd->add_flag("--show-eroded", opt->show_eroded, "draw eroded elements too");
+  cmd->add_flag("--no-mirror", opt->no_mirror,
+                "draw only the modelled part of a symmetric run (default: the whole target, "
+                "mirrored)");
   cmd->callback([opt, field_opt] {
     const std::optional<std::pair<double, double>> range = parse_range(opt->range);
     if (!std::isfinite(opt->deform_scale) || opt->deform_scale < 0)
@@ -130,6 +133,9 @@ void add_render_command(CLI::App& app) {
     scene.hide_eroded = !opt->show_eroded;
     scene.range = range;
     scene.deform_scale = opt->deform_scale;
+    if (!opt->no_mirror) // a symmetric run's frames hold the modelled part only
+      scene.mirror = {info.symmetry == "half" || info.symmetry == "quarter",
+                      info.symmetry == "quarter"};
 
     render::DisplayGuard display; // before any VTK window: VTK aborts without an X server
     render::OffscreenRenderer renderer(w, h);

@@ -133,6 +133,7 @@ struct OffscreenRenderer::Impl {
   vtkNew<vtkTextActor> title;
   vtkNew<vtkColorTransferFunction> lut;
   vtkNew<vtkCellPicker> picker;
+  std::vector<vtkSmartPointer<vtkActor>> images; ///< mirror images of the shell and gelatin
   vtkNew<vtkPlane> section_plane;
   vtkSmartPointer<vtkPolyData> shell_pd;
   std::optional<std::pair<double, double>> range; ///< of the fringe drawn
@@ -403,6 +404,40 @@ struct OffscreenRenderer::Impl {
     shell_mapper->AddClippingPlane(section_plane);
     gel_mapper->AddClippingPlane(section_plane);
   }
+
+  /// Mirror images (actors sharing the mappers, scaled by -1 across each plane) for the planes
+  /// the options ask for and the frame lies against.
+  void mirror(const Frame& f, const SceneOptions& o) {
+    for (auto& a : images) renderer->RemoveActor(a);
+    images.clear();
+    if (o.view == View::section) return;
+    double lo[2] = {1e300, 1e300}, size = 0;
+    if (f.shell) // the nodes of the elements (a frame may list nodes no element uses)
+      for (const auto& q : f.shell->quads)
+        for (int i : q) {
+          lo[0] = std::min(lo[0], f.shell->x[i]), lo[1] = std::min(lo[1], f.shell->y[i]);
+          size = std::max({size, std::abs(f.shell->x[i]), std::abs(f.shell->y[i])});
+        }
+    if (f.grid)
+      for (int d = 0; d < 2; ++d) {
+        lo[d] = std::min(lo[d], f.grid->origin[d]);
+        size = std::max(size, std::abs(f.grid->origin[d]) + f.grid->cells[d] * f.grid->spacing[d]);
+      }
+    bool on[2];
+    for (int d = 0; d < 2; ++d) on[d] = o.mirror[d] && lo[d] >= -1e-6 * size;
+    for (int im = 1; im < 4; ++im) {
+      if (((im & 1) && !on[0]) || ((im & 2) && !on[1])) continue;
+      for (vtkActor* src : {shell_actor.Get(), gel_actor.Get()}) {
+        if (!src->GetVisibility()) continue;
+        auto a = vtkSmartPointer<vtkActor>::New();
+        a->SetMapper(src->GetMapper());
+        a->SetProperty(src->GetProperty());
+        a->SetScale(im & 1 ? -1.0 : 1.0, im & 2 ? -1.0 : 1.0, 1.0);
+        renderer->AddActor(a);
+        images.push_back(a);
+      }
+    }
+  }
 };
 
 OffscreenRenderer::OffscreenRenderer(int width, int height)
@@ -420,6 +455,7 @@ void OffscreenRenderer::set_frame(const Frame& frame, const SceneOptions& option
   m.set_section(frame, options.view == View::section);
   if (frame.shell) m.build_shell(*frame.shell, options);
   if (frame.grid && options.show_gelatin) m.build_gelatin(*frame.grid, options);
+  m.mirror(frame, options);
   m.title->SetInput(options.title.c_str());
   m.view = options.view;
   m.apply_view();

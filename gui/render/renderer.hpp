@@ -31,6 +31,10 @@ struct SceneOptions {
   /// > 1 exaggerated. Without a displacement field the current positions are drawn.
   double deform_scale = 1.0;
   double gelatin_opacity = 0.75; ///< < 1 lets the damage show through the projectile
+  /// Symmetric model: also draw the mirror images across x = 0 / y = 0 (ParaView's Reflect),
+  /// where the frame lies on the kept side of that plane (x >= 0, y >= 0). Not in the section
+  /// view. Picking sees the modelled part only.
+  std::array<bool, 2> mirror{false, false};
 };
 
 /// RGBA8 pixels, top row first.

@@ -124,6 +124,7 @@ RunInfo read_run_info(const fs::path& run_dir) {
     info.projectile_density_kg_m3 =
         t["projectile"]["density_kg_m3"].value_or(info.projectile_density_kg_m3);
     info.target_kind = t["target"]["kind"].value_or(std::string{});
+    info.symmetry = t["euler"]["symmetry"].value_or(std::string{});
   } catch (const toml::parse_error&) {
     // A damaged case.toml must not stop a user from looking at the frames.
   }

@@ -43,6 +43,7 @@ struct RunInfo {
   std::string target_kind; ///< [target] kind: "rigid_plate", "plate", "half_ring" or ""
   double projectile_length_m = 0.127;
   double projectile_density_kg_m3 = 950.0;
+  std::string symmetry; ///< [euler] symmetry: "none", "half", "quarter" or "" when unknown
 };
 RunInfo read_run_info(const std::filesystem::path& run_dir);
 

@@ -315,3 +315,50 @@ TEST_F(Render, DeformScaleScalesTheOutOfPlaneExtent) {
               dz1, dz2, dz10, flat, deep);
   EXPECT_GT(deep, 3 * std::max(flat, 1)) << flat << " " << deep;
 }
+
+// A symmetric run's frame (the x, y >= 0 quarter of the plate, its eroded hole at the corner)
+// drawn with its mirror images shows the whole plate with the hole in the middle of the view, as
+// the whole plate does; the quarter alone has plate there. A frame that is not on the kept side
+// (the whole plate) is not mirrored, whatever the option says.
+TEST_F(Render, MirrorImagesShowTheWholeTargetOfASymmetricRun) {
+  Frame whole = test::synthetic_frame(2.5e-4, false);
+  Frame quarter = whole;
+  ShellFrame& s = *quarter.shell;
+  std::vector<std::array<int, 4>> quads;
+  std::vector<double> damage;
+  std::vector<std::uint8_t> eroded;
+  for (std::size_t e = 0; e < s.quads.size(); ++e) {
+    double cx = 0, cy = 0;
+    for (int n : s.quads[e]) cx += 0.25 * s.x[n], cy += 0.25 * s.y[n];
+    if (cx < 0 || cy < 0) continue;
+    quads.push_back(s.quads[e]);
+    damage.push_back(s.cell_fields[0].values[e]);
+    eroded.push_back(s.eroded[e]);
+  }
+  s.quads = quads;
+  s.eroded = eroded;
+  s.cell_fields = {FieldArray{"damage_mean", "1", 1, damage}};
+  const Image bg = background();
+  // Background pixels in the 7 x 7 box at the view's centre (the camera frames what is drawn).
+  const auto hole_at_centre = [&](const Frame& f, std::array<bool, 2> mirror) {
+    OffscreenRenderer r(W, H);
+    SceneOptions o;
+    o.view = View::back;
+    o.mirror = mirror;
+    r.set_frame(f, o);
+    const Image im = r.render();
+    int n = 0;
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx) {
+        const int x = W / 2 + dx, y = H / 2 + dy;
+        n += dist(px(im, x, y),
+                  {px(bg, x, y)[0] / 255.0, px(bg, x, y)[1] / 255.0, px(bg, x, y)[2] / 255.0}) <= 4;
+      }
+    return n;
+  };
+  EXPECT_EQ(hole_at_centre(whole, {false, false}), 49);
+  EXPECT_EQ(hole_at_centre(whole, {true, true}), 49); // not on the kept side: as it is
+  EXPECT_EQ(hole_at_centre(quarter, {false, false}), 0);
+  EXPECT_EQ(hole_at_centre(quarter, {true, true}), 49);
+  EXPECT_EQ(hole_at_centre(quarter, {true, false}), 0); // half: the hole at an edge's middle
+}
