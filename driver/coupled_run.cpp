@@ -57,8 +57,7 @@ GridSpec coupled_grid(const Case& c) {
 }
 
 std::array<bool, 2> symmetry_planes(const Case& c) {
-  const Symmetry s = c.euler.symmetry;
-  const std::array<bool, 2> planes{s != Symmetry::none, s == Symmetry::quarter};
+  const std::array<bool, 2> planes = mirror_planes(c.euler.symmetry);
   const auto& aim = c.projectile.aim_point_m;
   if ((planes[0] && aim[0] != 0.0) || (planes[1] && aim[1] != 0.0) ||
       (planes[0] && c.target.kind == TargetKind::half_ring &&
@@ -90,15 +89,12 @@ HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> plane
   }
   // A cluster that touches a symmetry plane continues in the mirrored part: it stands for 2
   // (4 at both planes) of itself; one that does not has its copies there, counted as clusters.
-  double size = 0;
-  for (std::size_t i = 0; i < s.num_nodes(); ++i)
-    size = std::max({size, std::abs(s.x0_[i]), std::abs(s.y0_[i])});
   std::vector<std::uint8_t> touches(ne, 0); // bit 0: x = 0, bit 1: y = 0 (per root)
   for (std::size_t e = 0; e < ne; ++e) {
     if (!s.eroded_[e]) continue;
     for (int n : s.quads_[e]) {
-      if (planes[0] && std::abs(s.x0_[n]) <= 1e-9 * size) touches[root(static_cast<int>(e))] |= 1;
-      if (planes[1] && std::abs(s.y0_[n]) <= 1e-9 * size) touches[root(static_cast<int>(e))] |= 2;
+      if (planes[0] && on_symmetry_plane(s.x0_[n])) touches[root(static_cast<int>(e))] |= 1;
+      if (planes[1] && on_symmetry_plane(s.y0_[n])) touches[root(static_cast<int>(e))] |= 2;
     }
   }
   const double copies = (planes[0] ? 2.0 : 1.0) * (planes[1] ? 2.0 : 1.0);
@@ -175,7 +171,7 @@ struct CoupledRunner {
       throw InputError(c.source_file, 0, "target.kind",
                        "run_coupled_case runs kind = \"plate\" or \"half_ring\"");
     planes = symmetry_planes(c);
-    sf = (planes[0] ? 2.0 : 1.0) * (planes[1] ? 2.0 : 1.0);
+    sf = symmetry_factor(c.euler.symmetry);
     mesh = meshing::make_target(c.target, c.euler.symmetry);
     shell::ShellSection sec;
     sec.thickness_m = c.target.thickness_m;
@@ -378,16 +374,11 @@ struct CoupledRunner {
     // Support and spring forces on the node (one of the two is zero on an edge node).
     std::array<double, 3> r{};
     for (int d = 0; d < 3; ++d) r[d] = shell->reaction_[3 * i + d] + shell->fspr_[3 * i + d];
-    const double size = 0.5 * (c_size());
     for (int a = 0; a < 2; ++a) {
-      const double xa = a == 0 ? shell->x0_[i] : shell->y0_[i];
-      if (!planes[a] || std::abs(xa) > 1e-9 * size) continue;
+      if (!planes[a] || !on_symmetry_plane(a == 0 ? shell->x0_[i] : shell->y0_[i])) continue;
       for (int d = 0; d < 3; ++d) r[d] = d == a ? 0.0 : 2.0 * r[d];
     }
     return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  }
-  double c_size() const {
-    return cs.target.kind == TargetKind::plate ? cs.target.side_m : cs.target.diameter_m;
   }
 
   void record() {

@@ -46,10 +46,8 @@ ResourceEstimate estimate_resources(const Case& c) {
   const auto [shells, area] = shell_count(c.target);
   // A symmetric coupled model holds half or a quarter of the target's shells.
   const bool coupled = c.target.kind != TargetKind::rigid_plate;
-  const std::uint64_t share = !coupled || c.euler.symmetry == Symmetry::none ? 1
-                              : c.euler.symmetry == Symmetry::half           ? 2
-                                                                             : 4;
-  e.shells = shells / share;
+  e.shells =
+      coupled ? shells / static_cast<std::uint64_t>(symmetry_factor(c.euler.symmetry)) : shells;
   if (shells > 0) {
     const double npe =
         coupling::coupling_points_per_edge(c.coupling.points_per_edge, area, c.euler.cell_size_m);

@@ -33,9 +33,9 @@ RigidPlateModel make_rigid_plate_model(const Case& c) {
   const double h = e.cell_size_m;
   if (!(h > 0) || h > 0.05)
     throw InputError(c.source_file, 0, "euler.cell_size_m", "must be in (0, 0.05] m");
-  if (e.symmetry != Symmetry::none &&
-      (c.projectile.aim_point_m[0] != 0.0 ||
-       (e.symmetry == Symmetry::quarter && c.projectile.aim_point_m[1] != 0.0)))
+  const auto [sym_x, sym_y] = mirror_planes(e.symmetry);
+  if ((sym_x && c.projectile.aim_point_m[0] != 0.0) ||
+      (sym_y && c.projectile.aim_point_m[1] != 0.0))
     throw InputError(c.source_file, 0, "projectile.aim_point_m",
                      "must be 0 on the symmetry plane(s); use euler.symmetry = \"none\"");
   const double R = 0.5 * c.projectile.diameter_m;
@@ -49,7 +49,6 @@ RigidPlateModel make_rigid_plate_model(const Case& c) {
   const double height = m.standoff_m + c.projectile.length_m + e.front_margin_m;
   GridSpec& g = m.grid;
   g.spacing = {h, h, h};
-  const bool sym_x = e.symmetry != Symmetry::none, sym_y = e.symmetry == Symmetry::quarter;
   g.cells = {sym_x ? nlat : 2 * nlat, sym_y ? nlat : 2 * nlat,
              static_cast<int>(std::ceil(height / h - 1e-9))};
   for (int d = 0; d < 3; ++d)
@@ -64,9 +63,7 @@ RigidPlateModel make_rigid_plate_model(const Case& c) {
           FaceBc::outflow,
           FaceBc::wall,
           FaceBc::outflow};
-  m.symmetry_factor = e.symmetry == Symmetry::quarter ? 4.0
-                      : e.symmetry == Symmetry::half  ? 2.0
-                                                      : 1.0;
+  m.symmetry_factor = symmetry_factor(e.symmetry);
   euler::MaterialModel gel = euler::make_material(c.projectile.resolved);
   gel.rho0_kg_m3 = c.projectile.density_kg_m3;
   m.materials = {gel, euler::void_material()};

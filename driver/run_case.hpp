@@ -27,6 +27,16 @@ struct RunResult {
   Summary summary;
 };
 
+/// The mirror planes (x = 0, y = 0) of a symmetric model: half keeps x >= 0, quarter x, y >= 0.
+inline std::array<bool, 2> mirror_planes(Symmetry s) {
+  return {s != Symmetry::none, s == Symmetry::quarter};
+}
+/// The copies of the model that make the whole target: 2 per mirror plane (1, 2 or 4).
+inline double symmetry_factor(Symmetry s) {
+  const auto p = mirror_planes(s);
+  return (p[0] ? 2.0 : 1.0) * (p[1] ? 2.0 : 1.0);
+}
+
 /// The Euler model of a rigid-plate case: grid (wall at z = 0), materials, boundaries, the
 /// probe cells (wall cells under the impact point) and the symmetry factor (4 quarter, 2 half).
 struct RigidPlateModel {

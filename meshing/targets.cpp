@@ -286,8 +286,8 @@ ShellMesh make_target(const TargetConfig& cfg, Symmetry sym) {
   }
   NodeSet px{"symmetry_x", {}}, py{"symmetry_y", {}};
   for (std::size_t i = 0; i < m.num_nodes(); ++i) {
-    if (m.x[i] == 0.0) px.nodes.push_back(static_cast<int>(i));
-    if (sy && m.y[i] == 0.0) py.nodes.push_back(static_cast<int>(i));
+    if (on_symmetry_plane(m.x[i])) px.nodes.push_back(static_cast<int>(i));
+    if (sy && on_symmetry_plane(m.y[i])) py.nodes.push_back(static_cast<int>(i));
   }
   m.node_sets.push_back(std::move(px));
   if (sy) m.node_sets.push_back(std::move(py));

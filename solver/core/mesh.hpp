@@ -20,6 +20,12 @@ struct NodeSet {
   std::vector<int> nodes; ///< 0-based node indices
 };
 
+/// Whether a node coordinate lies on a symmetry plane (x = 0 or y = 0) of a symmetric model:
+/// exactly, because meshing::make_target(cfg, sym) puts the nodes of the planes on them.
+inline bool on_symmetry_plane(double coordinate) {
+  return coordinate == 0.0;
+}
+
 struct ShellMesh {
   std::vector<double> x, y, z;              ///< node coordinates, m
   std::vector<std::array<int, 4>> quads;    ///< node indices per element

@@ -78,6 +78,7 @@ struct ShellOptions {
   double nonlocal_radius_m = 0.0;
   /// Mirror planes of a symmetric model (x = 0, y = 0): the nonlocal disk sees the mirrored
   /// elements, and boundary springs skip the edges on the planes (docs/coupling.md, "Symmetry").
+  /// The nodes of a plane must lie exactly on it (si::on_symmetry_plane).
   std::array<bool, 2> symmetry_planes{false, false};
 };
 

@@ -64,11 +64,8 @@ void ShellSolver::add_springs(const std::string& name, std::span<const int> node
   // A symmetric model holds half of a node on a symmetry plane (a quarter at the corner of
   // two): its per-node spring is scaled to match; the friction model's tributary length does
   // that by itself, since the edges on the planes are not clamped edges.
-  double size = 0;
-  for (std::size_t i = 0; i < x0_.size(); ++i)
-    size = std::max({size, std::abs(x0_[i]), std::abs(y0_[i]), std::abs(z0_[i])});
   const auto on_plane = [&](int n, int axis) {
-    return options_.symmetry_planes[axis] && std::abs(axis == 0 ? x0_[n] : y0_[n]) <= 1e-9 * size;
+    return options_.symmetry_planes[axis] && on_symmetry_plane(axis == 0 ? x0_[n] : y0_[n]);
   };
   // trib: the edge length the spring stands for (friction model: the clamp it represents).
   auto add = [&](int n, double dx, double dy, double dz, double trib) {
