@@ -44,10 +44,12 @@ install(DIRECTORY resources/ DESTINATION share/softimpact)
 
 # The solver includes only solver/, the standard library, OpenMP and Eigen: checked here, so a
 # violation stops the configure step (docs/architecture.md).
+include(si_export)
 include(si_check_includes)
 si_check_solver_includes(${CMAKE_CURRENT_SOURCE_DIR}/solver)
 
 add_subdirectory(solver)
+add_subdirectory(io)
 add_subdirectory(meshing)
 add_subdirectory(driver)
 add_subdirectory(gui)

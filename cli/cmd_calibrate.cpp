@@ -6,10 +6,10 @@
 #include "core/error.hpp"
 #include "driver/calibrate.hpp"
 #include "euler/eos.hpp"
-#include "io/case_file.hpp"
-#include "io/data_dir.hpp"
-#include "io/file_util.hpp"
-#include "io/material_file.hpp"
+#include "io/case/case_file.hpp"
+#include "io/case/data_dir.hpp"
+#include "io/case/file_util.hpp"
+#include "io/case/material_file.hpp"
 
 #include <algorithm>
 #include <array>

@@ -2,7 +2,7 @@
 // or node at every frame of results.pvd, as CSV (and a PNG plot); works with no DISPLAY.
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "io/field_history.hpp"
+#include "io/results/field_history.hpp"
 #include "output_util.hpp"
 
 #include <filesystem>

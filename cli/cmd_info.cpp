@@ -3,7 +3,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "driver/resources.hpp"
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 #include "shell/fabric58.hpp"
 
 #include <cstdio>

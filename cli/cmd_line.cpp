@@ -2,8 +2,8 @@
 // straight line at one frame (ParaView's Plot Over Line), as CSV (and a PNG plot).
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "io/field_line.hpp"
-#include "io/results_reader.hpp"
+#include "io/results/field_line.hpp"
+#include "io/results/results_reader.hpp"
 #include "output_util.hpp"
 
 #include <array>

@@ -2,8 +2,8 @@
 // case as VTK XML files, with their element counts, sizes and quality.
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "io/case_file.hpp"
-#include "io/vtk_mesh.hpp"
+#include "io/case/case_file.hpp"
+#include "io/results/vtk_mesh.hpp"
 #include "meshing/projectile.hpp"
 #include "meshing/quality.hpp"
 #include "meshing/targets.hpp"

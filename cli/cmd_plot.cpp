@@ -3,8 +3,8 @@
 // softimpact plot RUN_DIR RUN_DIR... : the runs' contact forces and reactions on common axes.
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "io/history_io.hpp"
-#include "io/results_reader.hpp"
+#include "io/results/history_io.hpp"
+#include "io/results/results_reader.hpp"
 #include "output_util.hpp"
 #include "render/plots.hpp"
 

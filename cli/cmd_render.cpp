@@ -2,7 +2,7 @@
 // gelatin's 0.5 volume-fraction surface, off-screen to PNG; starts a private Xvfb with no DISPLAY.
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "io/results_reader.hpp"
+#include "io/results/results_reader.hpp"
 #include "output_util.hpp"
 #include "render/renderer.hpp"
 

@@ -1,10 +1,8 @@
 // softimpact run CASE.toml [-o DIR] [--threads N]: one simulation with a progress bar.
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "driver/coupled_run.hpp"
 #include "driver/run.hpp"
-#include "driver/run_case.hpp"
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -44,42 +42,23 @@ private:
   bool shown_ = false;
 };
 
-template <class T>
-double num(const Summary& s, const std::string& key) {
-  for (const auto& [k, v] : s.entries)
-    if (k == key) {
-      if (const auto* d = std::get_if<double>(&v)) return *d;
-      if (const auto* l = std::get_if<long long>(&v)) return static_cast<double>(*l);
-    }
-  return 0;
-}
-
-bool flag(const Summary& s, const std::string& key) {
-  for (const auto& [k, v] : s.entries)
-    if (k == key)
-      if (const auto* b = std::get_if<bool>(&v)) return *b;
-  return false;
-}
-
 void print_coupled_summary(const driver::RunResult& r, const std::filesystem::path& dir) {
-  const Summary& s = r.summary;
+  const driver::RunSummary& s = r.summary;
   fmt::print("{} at t = {:.4f} ms after {} cycles in {:.1f} s\n",
              r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"),
              r.end_time_s * 1e3, r.cycles, r.wall_s);
   fmt::print("  penetrated: {} ({} eroded elements, {:.1f} % of the gelatin gone through; "
              "criterion: a hole and > {:.0f} %)\n",
-             flag(s, "penetrated") ? "yes" : "no", num<double>(s, "eroded_elements"),
-             100 * num<double>(s, "penetration.mass_through_fraction"),
-             100 * num<double>(s, "penetration.mass_fraction_threshold"));
+             s.penetrated ? "yes" : "no", s.eroded_elements,
+             100 * s.penetration_mass_through_fraction,
+             100 * s.penetration_mass_fraction_threshold);
   fmt::print("  gelatin beyond the back face at the end {:.1f} %; leaked behind intact shells "
              "(more than two cells) at most {:.2f} %\n",
-             100 * num<double>(s, "penetration.mass_beyond_fraction"),
-             100 * num<double>(s, "penetration.leaked_fraction_max"));
+             100 * s.penetration_mass_beyond_fraction, 100 * s.penetration_leaked_fraction_max);
   fmt::print("  contact force: peak {:.1f} kN, mean {:.1f} kN; impulse {:.2f} N s = {:.3f} m V0\n",
-             num<double>(s, "force.peak_N") / 1e3, num<double>(s, "force.mean_N") / 1e3,
-             num<double>(s, "impulse.N_s"), num<double>(s, "impulse.ratio_to_mV0"));
-  fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n",
-             num<double>(s, "energy.error_rel"), num<double>(s, "mass.error_rel"), dir.string());
+             s.force_peak_N / 1e3, s.force_mean_N / 1e3, s.impulse_N_s, s.impulse_ratio_to_mV0);
+  fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n", s.energy_error_rel,
+             s.mass_error_rel, dir.string());
 }
 
 } // namespace
@@ -126,26 +105,23 @@ void add_run_command(CLI::App& app) {
       print_coupled_summary(r, dir);
       return;
     }
-    const Summary& s = r.summary;
+    const driver::RunSummary& s = r.summary;
     fmt::print("{} at t = {:.4f} ms after {} cycles in {:.1f} s ({:.2f} M cell-cycles/s)\n",
                r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped"),
                r.end_time_s * 1e3, r.cycles, r.wall_s, r.cell_cycles_per_s / 1e6);
     fmt::print("  centre pressure: peak P_N = {:.2f} ({:.1f} MPa) at t_N = {:.3f}, plateau P_N "
                "= {:.3f}\n",
-               num<double>(s, "peak.P_N"), num<double>(s, "peak.pressure_Pa") / 1e6,
-               num<double>(s, "peak.t_N"), num<double>(s, "plateau.P_N"));
+               s.peak_P_N, s.peak_pressure_Pa / 1e6, s.peak_t_N, s.plateau_P_N);
     fmt::print(
         "  impulse {:.2f} N s = {:.3f} m V0, load ends at t_N = {:.2f}, peak force {:.1f} kN\n",
-        num<double>(s, "impulse.N_s"), num<double>(s, "impulse.ratio_to_mV0"),
-        num<double>(s, "load_end_t_N"), num<double>(s, "force.peak_N") / 1e3);
+        s.impulse_N_s, s.impulse_ratio_to_mV0, s.load_end_t_N, s.force_peak_N / 1e3);
     fmt::print("  z-momentum of m V0: plate {:.4f} + gelatin still moving {:.4f} + out of the grid "
                "{:.4f} + discarded {:.1e} (balance error {:.1e})\n",
-               num<double>(s, "momentum.walls_ratio"), num<double>(s, "momentum.gelatin_ratio"),
-               num<double>(s, "momentum.outflow_ratio"),
-               num<double>(s, "momentum.discarded_ratio") + 0.0, // + 0.0: no "-0.0"
-               num<double>(s, "momentum.balance_rel"));
-    fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n",
-               num<double>(s, "energy.error_rel"), num<double>(s, "mass.error_rel"), dir.string());
+               s.momentum_walls_ratio, s.momentum_gelatin_ratio, s.momentum_outflow_ratio,
+               s.momentum_discarded_ratio + 0.0, // + 0.0: no "-0.0"
+               s.momentum_balance_rel.value_or(0.0));
+    fmt::print("  energy error {:.2e}, mass error {:.1e}; results in {}\n", s.energy_error_rel,
+               s.mass_error_rel, dir.string());
   });
 }
 

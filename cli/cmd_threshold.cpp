@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "driver/threshold.hpp"
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 
 #include <cstdio>
 #include <filesystem>

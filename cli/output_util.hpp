@@ -3,7 +3,7 @@
 // (creating the folder, printing the path written).
 #include "core/error.hpp"
 #include "core/history.hpp"
-#include "io/history_io.hpp"
+#include "io/results/history_io.hpp"
 #include "render/plots.hpp"
 
 #include <cstdio>

@@ -2,7 +2,7 @@
 
 #include "core/error.hpp"
 #include "euler/eos.hpp"
-#include "io/history_io.hpp"
+#include "io/results/history_io.hpp"
 
 #include <algorithm>
 #include <cmath>

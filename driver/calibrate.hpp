@@ -5,7 +5,7 @@
 // Hugoniot or the polynomial's (C1, C2, C3).
 #include "core/case.hpp"
 #include "core/history.hpp"
-#include "driver/run_case.hpp"
+#include "driver/run.hpp"
 
 #include <array>
 #include <filesystem>

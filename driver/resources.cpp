@@ -1,8 +1,7 @@
 #include "driver/resources.hpp"
 
 #include "core/error.hpp"
-#include "driver/coupled_run.hpp"
-#include "driver/run_case.hpp"
+#include "driver/run.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,5 @@
 #include "driver/run.hpp"
 
-#include "driver/coupled_run.hpp"
-
 namespace si::driver {
 
 RunResult run_any(const Case& c, const std::filesystem::path& out_dir, RunObserver& obs) {

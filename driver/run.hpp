@@ -1,14 +1,46 @@
 #pragma once
-// One entry point for any case: rigid plate -> Euler-only run (run_case.hpp); plate and
-// half_ring -> coupled Euler + shell run (coupled_run.hpp). Used by `softimpact run` and the app.
+// Runs a case (docs/time-loop.md): Case -> Model (model.hpp) -> the one time loop (loop.hpp) over
+// the rigid-plate Euler run or the coupled Euler + shell run -> histories, frames and the
+// summary (observables.hpp, summary.hpp) in the run folder (case.toml, histories.csv,
+// summary.json, results.pvd + frames). run_any is the one dispatch of `softimpact run` and the
+// desktop app.
 #include "core/case.hpp"
+#include "core/history.hpp"
 #include "core/run.hpp"
-#include "driver/run_case.hpp"
+#include "driver/model.hpp"
+#include "driver/observables.hpp"
+#include "driver/summary.hpp"
 
 #include <filesystem>
 
 namespace si::driver {
 
+struct RunResult {
+  std::filesystem::path out_dir;
+  bool completed = false; ///< reached the end time (or the end rule)
+  bool cancelled = false;
+  long long cycles = 0;
+  int retries = 0; ///< cycles refused and taken again with half the step (loop.hpp)
+  double end_time_s = 0;
+  double wall_s = 0;
+  double cell_cycles_per_s = 0; ///< active + inactive grid cells x cycles / wall second
+  History history;
+  RunSummary summary;
+};
+
+/// Any case: a rigid plate runs run_case, a plate or half-ring run_coupled_case.
 RunResult run_any(const Case& c, const std::filesystem::path& out_dir, RunObserver& obs);
+
+/// A rigid-plate run without files (calibration, tests). Throws SolverError on breakdown.
+RunResult simulate(const Case& c, RunObserver& obs, const SimulateOptions& opt = {});
+
+/// A rigid-plate run writing `out_dir` (created). On a SolverError the histories and a summary
+/// with status "failed" are written first, then the error is rethrown.
+RunResult run_case(const Case& c, const std::filesystem::path& out_dir, RunObserver& obs);
+
+/// A plate or half_ring case. InputError for other target kinds. On a SolverError the
+/// histories and a summary with status "failed" are written, then the error is rethrown.
+RunResult run_coupled_case(const Case& c, const std::filesystem::path& out_dir, RunObserver& obs,
+                           const CoupledRunOptions& opt = {});
 
 } // namespace si::driver

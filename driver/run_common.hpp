@@ -1,19 +1,24 @@
 #pragma once
-// What every file-writing driver loop (rigid plate, coupled) shares: the run folder with the case
-// in it, and the finish that writes histories.csv and summary.json also when the solver breaks
-// down, so that a failed run stays readable (DESIGN: robustness).
+// What both kinds of run (rigid plate, coupled) share around the one time loop: the Run interface
+// the loop and the writers see, the run folder with the case in it, and the finish that writes
+// histories.csv and summary.json also when the solver breaks down, so that a failed run stays
+// readable (DESIGN: robustness). Internal to the driver.
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "core/run.hpp"
-#include "driver/run_case.hpp"
-#include "io/case_file.hpp"
-#include "io/file_util.hpp"
-#include "io/history_io.hpp"
-#include "io/results_writer.hpp"
+#include "driver/loop.hpp"
+#include "driver/resources.hpp"
+#include "driver/run.hpp"
+#include "driver/summary.hpp"
+#include "io/case/case_file.hpp"
+#include "io/case/file_util.hpp"
+#include "io/results/history_io.hpp"
+#include "io/results/results_writer.hpp"
 
 #include <chrono>
 #include <filesystem>
 #include <fmt/core.h>
+#include <functional>
 #include <initializer_list>
 #include <memory>
 #include <omp.h>
@@ -32,14 +37,14 @@ inline void prepare_run_dir(const Case& c, const std::filesystem::path& out_dir)
   io::write_file_atomic(out_dir / "case.toml", io::case_to_toml(c));
 }
 
-/// The summary entries both loops share: cycles, wall time, threads, throughput and the grid.
-inline void set_run_stats(Summary& S, const RunResult& r, long long cycles, const GridSpec& g) {
-  S.set("cycles", cycles);
-  S.set("run_time_s", r.wall_s);
-  S.set("threads", static_cast<long long>(omp_get_max_threads()));
-  S.set("throughput.cell_cycles_per_s", r.cell_cycles_per_s);
-  S.set("grid.cells", fmt::format("{} x {} x {}", g.cells[0], g.cells[1], g.cells[2]));
-  S.set("grid.cell_size_m", g.spacing[0]);
+/// The summary entries both kinds of run share: cycles, wall time, threads, throughput, grid.
+inline void set_run_stats(RunSummary& S, const RunResult& r, long long cycles, const GridSpec& g) {
+  S.cycles = cycles;
+  S.run_time_s = r.wall_s;
+  S.threads = static_cast<long long>(omp_get_max_threads());
+  S.throughput_cell_cycles_per_s = r.cell_cycles_per_s;
+  S.grid_cells = fmt::format("{} x {} x {}", g.cells[0], g.cells[1], g.cells[2]);
+  S.grid_cell_size_m = g.spacing[0];
 }
 
 /// One history value: its column's name and unit, beside the value.
@@ -64,14 +69,49 @@ inline std::string run_status(const RunResult& r) {
   return r.completed ? "completed" : (r.cancelled ? "cancelled" : "stopped");
 }
 
-/// Runs `run.loop(on_frame)` and, when `write_files`, writes each frame (if the case asks for
-/// frames) and the histories at each output, then histories.csv and summary.json at the end.
-/// A SolverError writes them with status "failed" and the error, is logged, and is rethrown.
-/// `Runner` has: loop(on_frame), frame(), cycle(), hist, start (steady_clock) and
-/// fill_summary(RunResult&, status).
-template <class Runner>
-RunResult run_with_outputs(Runner& run, const Case& c, const std::filesystem::path& out_dir,
-                           RunObserver& obs, bool write_files) {
+/// A run as the time loop and the writers see it: a Stepper with its histories, frames, end
+/// rule and summary (the rigid-plate and the coupled runs).
+class Run : public Stepper {
+public:
+  History hist;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  virtual LoopPlan plan() const = 0;
+  /// Appends the history row of the current state.
+  virtual void record() = 0;
+  virtual std::shared_ptr<Frame> frame() const = 0;
+  /// The run's own end rule, after record() (the coupled momentum rule).
+  virtual bool end_now() { return false; }
+  /// Time as the histories show it (the solver's - t_shift).
+  virtual double history_time() const { return time(); }
+  virtual double grid_cells() const = 0;
+  /// Fills r.summary for the final state; `status`: completed|cancelled|stopped|failed.
+  virtual void fill_summary(RunResult& r, const std::string& status) = 0;
+};
+
+/// Runs the loop of `run`, `on_frame` at each output, and returns the outcome as a RunResult
+/// (no summary yet).
+inline RunResult run_loop(Run& run, RunObserver& obs, const std::function<void()>& on_frame) {
+  LoopPlan plan = run.plan();
+  run.start = plan.start = std::chrono::steady_clock::now();
+  const LoopOutcome o = run_time_loop(
+      run, plan, obs, {[&] { run.record(); }, on_frame, [&] { return run.end_now(); }});
+  RunResult r;
+  r.completed = o.completed;
+  r.cancelled = o.cancelled;
+  r.retries = o.retries;
+  r.cycles = run.cycle();
+  r.end_time_s = run.history_time();
+  r.wall_s = o.wall_s;
+  r.cell_cycles_per_s =
+      r.wall_s > 0 ? run.grid_cells() * static_cast<double>(r.cycles) / r.wall_s : 0;
+  return r;
+}
+
+/// Runs `run` and, when `write_files`, writes each frame (if the case asks for frames) and the
+/// histories at each output, then histories.csv and summary.json at the end. A SolverError
+/// writes them with status "failed" and the error, is logged, and is rethrown.
+inline RunResult run_with_outputs(Run& run, const Case& c, const std::filesystem::path& out_dir,
+                                  RunObserver& obs, bool write_files) {
   std::unique_ptr<io::ResultWriter> writer;
   if (write_files && c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
   const auto write_histories = [&] {
@@ -79,11 +119,11 @@ RunResult run_with_outputs(Runner& run, const Case& c, const std::filesystem::pa
   };
   const auto write_summary = [&](const RunResult& r) {
     write_histories();
-    if (write_files) io::write_summary_json(out_dir / "summary.json", r.summary);
+    if (write_files) io::write_summary_json(out_dir / "summary.json", summary_entries(r.summary));
   };
   RunResult r;
   try {
-    r = run.loop([&] {
+    r = run_loop(run, obs, [&] {
       auto fr = run.frame();
       if (writer) writer->write_frame(*fr);
       write_histories();
@@ -96,7 +136,7 @@ RunResult run_with_outputs(Runner& run, const Case& c, const std::filesystem::pa
     fail.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
     run.fill_summary(fail, "failed");
-    fail.summary.set("error", std::string(e.what()));
+    fail.summary.error = std::string(e.what());
     write_summary(fail);
     obs.on_log(LogLevel::error, e.what());
     throw;
@@ -106,6 +146,19 @@ RunResult run_with_outputs(Runner& run, const Case& c, const std::filesystem::pa
   write_summary(r);
   r.history = std::move(run.hist);
   return r;
+}
+
+/// What both entry points do before a run: threads, and every check that can reject the case
+/// before the folder is made (bad input writes nothing: the estimate first, then the model's own
+/// checks while it is built by `make`, which may run Gmsh and so change the thread count).
+template <class Make>
+auto prepare_run(const Case& c, const std::filesystem::path& out_dir, Make&& make) {
+  if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
+  check_resources(c, out_dir);
+  const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
+  auto run = make();
+  omp_set_num_threads(threads);
+  return run;
 }
 
 } // namespace si::driver

@@ -1,10 +1,10 @@
 #include "driver/threshold.hpp"
 
 #include "core/error.hpp"
-#include "driver/coupled_run.hpp"
-#include "io/case_file.hpp"
-#include "io/file_util.hpp"
-#include "io/history_io.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
+#include "io/case/file_util.hpp"
+#include "io/results/history_io.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -36,41 +36,26 @@ ThresholdProbe not_completed() {
   return p;
 }
 
-/// A number at a dotted path of a summary.json ("penetration.mass_beyond_fraction"); NaN if absent.
-double json_number(const nlohmann::json& j, const std::string& key) {
-  const nlohmann::json* n = &j;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-    if (!n->is_object() || !n->contains(part)) return std::nan("");
-    n = &(*n)[part];
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  if (n->is_boolean()) return n->get<bool>() ? 1.0 : 0.0;
-  return n->is_number() ? n->get<double>() : std::nan("");
-}
-
-ThresholdProbe probe_from_json(const nlohmann::json& S) {
+/// A probe's result from its run's summary (the run in this process, or summary.json read back).
+ThresholdProbe probe_from_summary(const RunSummary& S) {
   ThresholdProbe p;
-  p.completed = S.value("status", std::string()) == "completed";
-  p.velocity_m_s = json_number(S, "projectile.velocity_m_s");
-  p.penetrated = json_number(S, "penetrated") > 0.5;
-  p.eroded_elements = static_cast<long long>(json_number(S, "eroded_elements"));
-  p.mass_beyond_fraction = json_number(S, "penetration.mass_beyond_fraction");
-  p.mass_beyond_kg = p.mass_beyond_fraction * json_number(S, "projectile.mass_kg");
-  p.mass_through_kg = json_number(S, "penetration.mass_through_kg");
-  p.mass_through_fraction = json_number(S, "penetration.mass_through_fraction");
-  p.hole_area_m2 = json_number(S, "hole.area_m2");
-  p.hole_largest_area_m2 = json_number(S, "hole.largest_area_m2");
-  p.residual_velocity_m_s = json_number(S, "penetration.residual_velocity_m_s");
-  p.peak_force_N = json_number(S, "force.peak_N");
-  p.mean_force_N = json_number(S, "force.mean_N");
-  p.impulse_N_s = json_number(S, "impulse.N_s");
-  p.end_time_s = json_number(S, "time.end_s");
-  if (S.contains("end") && S["end"].contains("reason")) p.end_reason = S["end"]["reason"];
-  p.run_time_s = json_number(S, "run_time_s");
+  p.completed = S.status == "completed";
+  p.velocity_m_s = S.projectile_velocity_m_s;
+  p.penetrated = S.penetrated;
+  p.eroded_elements = S.eroded_elements;
+  p.mass_beyond_fraction = S.penetration_mass_beyond_fraction;
+  p.mass_beyond_kg = p.mass_beyond_fraction * S.projectile_mass_kg;
+  p.mass_through_kg = S.penetration_mass_through_kg;
+  p.mass_through_fraction = S.penetration_mass_through_fraction;
+  p.hole_area_m2 = S.hole_area_m2;
+  p.hole_largest_area_m2 = S.hole_largest_area_m2;
+  p.residual_velocity_m_s = S.penetration_residual_velocity_m_s;
+  p.peak_force_N = S.force_peak_N;
+  p.mean_force_N = S.force_mean_N;
+  p.impulse_N_s = S.impulse_N_s;
+  p.end_time_s = S.time_end_s;
+  p.end_reason = S.end_reason;
+  p.run_time_s = S.run_time_s;
   return p;
 }
 
@@ -368,7 +353,7 @@ std::vector<double> round_velocities(double lo, double hi, double tol, int jobs)
 }
 
 ThresholdProbe probe_from_summary_json(const fs::path& summary_json) {
-  return probe_from_json(io::read_summary_json(summary_json));
+  return probe_from_summary(summary_from_json(io::read_summary_json(summary_json)));
 }
 
 ThresholdResult find_threshold(double v_lo, double v_hi, double tolerance_m_s,
@@ -457,10 +442,10 @@ struct ProcessFarm {
                               folder.string(), status);
       return not_completed();
     }
-    const auto j = io::read_summary_json(folder / "summary.json");
-    ThresholdProbe p = probe_from_json(j);
-    if (j.value("status", std::string()) == "failed" && failure.empty())
-      failure = fmt::format("{}: {}", folder.filename().string(), j.value("error", "failed"));
+    const RunSummary S = summary_from_json(io::read_summary_json(folder / "summary.json"));
+    ThresholdProbe p = probe_from_summary(S);
+    if (S.status == "failed" && failure.empty())
+      failure = fmt::format("{}: {}", folder.filename().string(), S.error.value_or("failed"));
     return p;
   }
 
@@ -526,7 +511,7 @@ ThresholdResult find_threshold(const Case& base, double v_lo, double v_hi, doubl
   }
   auto probe = [&](double v, const fs::path& folder) {
     const RunResult rr = run_coupled_case(probe_case(base, v, keep_end_rule), folder, obs);
-    ThresholdProbe p = probe_from_json(io::summary_to_json(rr.summary));
+    ThresholdProbe p = probe_from_summary(rr.summary);
     p.completed = rr.completed;
     p.run_time_s = rr.wall_s;
     return p;

@@ -1,4 +1,5 @@
-# si_solver: the physics. Never links Qt, VTK or Gmsh (STYLE 13): the link graph enforces it.
+# si_solver: the physics. Never links Qt, VTK or Gmsh (STYLE 13): it links only Eigen and OpenMP,
+# and cmake/si_check_includes.cmake stops the configure step when a source includes more.
 add_library(si_solver STATIC)
 add_library(si::solver ALIAS si_solver)
 target_include_directories(si_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -11,4 +12,4 @@ add_subdirectory(euler)
 add_subdirectory(shell)
 add_subdirectory(coupling)
 
-add_subdirectory(io)
+

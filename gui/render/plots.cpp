@@ -1,6 +1,6 @@
 #include "render/plots.hpp"
 
-#include "io/history_io.hpp"
+#include "io/results/history_io.hpp"
 #include "render/detail.hpp"
 
 #include <cmath>

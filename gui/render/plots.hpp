@@ -2,8 +2,8 @@
 // Off-screen XY plots of a run's histories with VTK's charts (vtkChartXY in a vtkContextView), and
 // the standard set `softimpact plot` writes. Column conventions: docs/results.md.
 #include "core/history.hpp"
-#include "io/data_dir.hpp"
-#include "io/results_reader.hpp"
+#include "io/case/data_dir.hpp"
+#include "io/results/results_reader.hpp"
 #include "render/renderer.hpp"
 
 #include <array>

@@ -1,7 +1,7 @@
 #include "render/renderer.hpp"
 
-#include "io/file_util.hpp"
-#include "io/vtk_frame.hpp"
+#include "io/case/file_util.hpp"
+#include "io/results/vtk_frame.hpp"
 #include "render/colour_maps.hpp"
 #include "render/detail.hpp"
 

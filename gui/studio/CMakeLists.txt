@@ -5,7 +5,7 @@ list(FILTER SI_STUDIO_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(si_studio STATIC ${SI_STUDIO_SOURCES})
 # moc only needs Qt: do not wait for the libraries si_studio links (faster, and independent of them).
 set_target_properties(si_studio PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
-target_include_directories(si_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+si_export_folder(si_studio gui/studio studio)
 target_link_libraries(si_studio PUBLIC si::render si::driver Qt6::Widgets Qt6::OpenGLWidgets
                                        Qt6::Charts Qt6::Concurrent PRIVATE fmt::fmt si::warnings)
 add_executable(softimpact-studio main.cpp)

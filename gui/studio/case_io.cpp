@@ -1,8 +1,8 @@
 #include "studio/case_io.hpp"
 
-#include "io/case_file.hpp"
-#include "io/file_util.hpp"
-#include "io/material_file.hpp"
+#include "io/case/case_file.hpp"
+#include "io/case/file_util.hpp"
+#include "io/case/material_file.hpp"
 
 namespace si::studio {
 namespace {

@@ -1,7 +1,6 @@
 #include "studio/case_preview.hpp"
 
-#include "driver/coupled_run.hpp"
-#include "driver/run_case.hpp"
+#include "driver/run.hpp"
 #include "meshing/targets.hpp"
 
 namespace si::studio {

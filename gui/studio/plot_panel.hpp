@@ -2,7 +2,7 @@
 // Force, boundary-reaction and energy plots (Qt Charts) of a run's History, with a vertical cursor
 // at the time shown in the 3-D view. Columns are sorted into the three charts by name.
 #include "core/history.hpp"
-#include "io/field_history.hpp"
+#include "io/results/field_history.hpp"
 
 #include <QWidget>
 #include <filesystem>

@@ -2,7 +2,7 @@
 // Results of one run (and optionally a second one to compare): time slider and play, fringe
 // choice, gelatin / eroded / view options, and one or two RenderViews side by side.
 #include "core/frame.hpp"
-#include "io/field_history.hpp"
+#include "io/results/field_history.hpp"
 #include "render/renderer.hpp"
 
 #include <QWidget>

@@ -1,8 +1,8 @@
 #include "studio/run_folder.hpp"
 
 #include "core/error.hpp"
-#include "io/history_io.hpp"
-#include "io/results_reader.hpp"
+#include "io/results/history_io.hpp"
+#include "io/results/results_reader.hpp"
 
 namespace si::studio {
 

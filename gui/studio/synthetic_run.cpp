@@ -1,9 +1,9 @@
 #include "studio/synthetic_run.hpp"
 
 #include "driver/progress.hpp"
-#include "io/case_file.hpp"
-#include "io/history_io.hpp"
-#include "io/results_writer.hpp"
+#include "io/case/case_file.hpp"
+#include "io/results/history_io.hpp"
+#include "io/results/results_writer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,10 +2,10 @@
 // line naming file, line and key, and nothing is written; history gives back the values written
 // per frame; render rejects a bad --range or --deform-scale; line samples the chosen frame.
 #include "../render/synthetic_frames.hpp"
-#include "io/case_file.hpp"
-#include "io/field_line.hpp"
-#include "io/history_io.hpp"
-#include "io/results_writer.hpp"
+#include "io/case/case_file.hpp"
+#include "io/results/field_line.hpp"
+#include "io/results/history_io.hpp"
+#include "io/results/results_writer.hpp"
 
 #include <atomic>
 #include <cstdlib>

@@ -1,6 +1,6 @@
 #include "support_tiny_case.hpp"
 
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 
 #include <gtest/gtest.h>
 #include <string>
@@ -24,8 +24,8 @@ Case tiny_plate_case() {
   return c;
 }
 
-double summary_number(const Summary& s, const std::string& key) {
-  for (const auto& [k, v] : s.entries)
+double summary_number(const RunSummary& summary, const std::string& key) {
+  for (const auto& [k, v] : summary_entries(summary).entries)
     if (k == key) {
       if (const auto* d = std::get_if<double>(&v)) return *d;
       if (const auto* l = std::get_if<long long>(&v)) return static_cast<double>(*l);

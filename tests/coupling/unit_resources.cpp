@@ -3,7 +3,7 @@
 #include "core/error.hpp"
 #include "driver/resources.hpp"
 #include "driver/run.hpp"
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 
 #include <filesystem>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // part with mirror planes gives the whole target's answer. Tiny runs (about a second each) of the
 // whole plate and its quarter are compared on whole-target values (docs/coupling.md, "Symmetry").
 #include "core/error.hpp"
-#include "driver/coupled_run.hpp"
+#include "driver/run.hpp"
 #include "meshing/targets.hpp"
 #include "shell/shell_solver.hpp"
 #include "support_tiny_case.hpp"
@@ -15,7 +15,7 @@
 namespace si::driver {
 namespace {
 
-double num(const Summary& s, const std::string& key) {
+double num(const RunSummary& s, const std::string& key) {
   return test::summary_number(s, key);
 }
 

@@ -3,7 +3,7 @@
 // threshold.csv are rewritten after every probe, and bad brackets or input are reported.
 #include "core/error.hpp"
 #include "driver/threshold.hpp"
-#include "io/file_util.hpp"
+#include "io/case/file_util.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
 // The probe farm: `--jobs 2` runs two `softimpact run` child processes at once, and each
 // probe's histories.csv is byte for byte the one of that velocity run alone in this process.
 #include "core/error.hpp"
-#include "driver/coupled_run.hpp"
+#include "driver/run.hpp"
 #include "driver/threshold.hpp"
-#include "io/case_file.hpp"
-#include "io/file_util.hpp"
+#include "io/case/case_file.hpp"
+#include "io/case/file_util.hpp"
 #include "support_tiny_case.hpp"
 
 #include <filesystem>

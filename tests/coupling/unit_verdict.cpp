@@ -3,8 +3,8 @@
 // residual speed); an intact thick plate is not; the momentum rule ends between 2.5 and 6 l / V0
 // with less than 1 % of m V0 still moving toward the target; eroded clusters are connected
 // through shared nodes.
-#include "driver/coupled_run.hpp"
-#include "io/case_file.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
 #include "meshing/targets.hpp"
 #include "shell/shell_solver.hpp"
 #include "support_tiny_case.hpp"
@@ -34,12 +34,12 @@ RunResult run(const Case& c, double precut_radius_m = 0) {
   return run_coupled_case(c, {}, obs, o);
 }
 
-double num(const Summary& s, const std::string& key) {
+double num(const RunSummary& s, const std::string& key) {
   return test::summary_number(s, key);
 }
 
-std::string str(const Summary& s, const std::string& key) {
-  for (const auto& [k, v] : s.entries)
+std::string str(const RunSummary& s, const std::string& key) {
+  for (const auto& [k, v] : summary_entries(s).entries)
     if (k == key)
       if (const auto* t = std::get_if<std::string>(&v)) return *t;
   return {};
@@ -48,7 +48,7 @@ std::string str(const Summary& s, const std::string& key) {
 TEST(Verdict, PrecutHoleThatTheProjectileFitsThroughIsPenetrated) {
   // Radius 45 mm: the 4 x 4 central elements (80 x 80 mm) start eroded; the projectile is 40 mm.
   const RunResult r = run(tiny_plate(100, 0.0032), 0.045);
-  const Summary& S = r.summary;
+  const RunSummary& S = r.summary;
   ASSERT_TRUE(r.completed);
   EXPECT_EQ(num(S, "penetrated"), 1.0);
   EXPECT_EQ(num(S, "hole.clusters"), 1.0);
@@ -67,7 +67,7 @@ TEST(Verdict, PrecutHoleThatTheProjectileFitsThroughIsPenetrated) {
 
 TEST(Verdict, IntactThickPlateIsNotPenetrated) {
   const RunResult r = run(tiny_plate(100, 0.03));
-  const Summary& S = r.summary;
+  const RunSummary& S = r.summary;
   ASSERT_TRUE(r.completed);
   EXPECT_EQ(num(S, "penetrated"), 0.0);
   EXPECT_EQ(num(S, "eroded_elements"), 0.0);
@@ -86,7 +86,7 @@ TEST(Verdict, MomentumRuleEndsBetweenTheMinimumAndTheCap) {
   const Case c = tiny_plate(100, 0.03);
   const double transit = c.projectile.length_m / c.projectile.velocity_m_s;
   const RunResult r = run(c);
-  const Summary& S = r.summary;
+  const RunSummary& S = r.summary;
   ASSERT_TRUE(r.completed);
   EXPECT_EQ(str(S, "end.rule"), "momentum");
   EXPECT_GE(r.end_time_s, kEndMinTransits * transit * (1 - 1e-12));

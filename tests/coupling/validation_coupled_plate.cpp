@@ -10,9 +10,9 @@
 // SI_COUPLED_CELL_M (Euler cell) and SI_COUPLED_DT_SAFETY override the case (resolution study),
 // SI_COUPLED_VF_THRESHOLD the coupling's volume-fraction threshold, SI_COUPLED_CASE replaces the
 // case (file under resources/cases; the resolution overrides do not apply to it).
-#include "driver/coupled_run.hpp"
-#include "io/case_file.hpp"
-#include "io/history_io.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
+#include "io/results/history_io.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,16 +22,6 @@
 
 namespace si::driver {
 namespace {
-
-double num(const Summary& s, const std::string& k) {
-  for (const auto& e : s.entries)
-    if (e.first == k) {
-      if (auto* d = std::get_if<double>(&e.second)) return *d;
-      if (auto* l = std::get_if<long long>(&e.second)) return static_cast<double>(*l);
-      if (auto* b = std::get_if<bool>(&e.second)) return *b ? 1 : 0;
-    }
-  return -1;
-}
 
 TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
   std::vector<double> vs{100, 250};
@@ -80,29 +70,28 @@ TEST(CoupledPlate, CoarsePlateAtTwoVelocities) {
     std::printf("V=%g: penetrated=%g eroded=%g beyond=%.4f peakF=%.4g N meanF=%.4g N "
                 "impulse=%.4g N s (ratio %.3f) energy_err=%.3e coupling_E=%.4g J E0=%.4g J "
                 "cycles=%g wall=%.1f s\n",
-                v, num(S, "penetrated"), num(S, "eroded_elements"),
-                num(S, "penetration.mass_beyond_fraction"), num(S, "force.peak_N"),
-                num(S, "force.mean_N"), num(S, "impulse.N_s"), num(S, "impulse.ratio_to_mV0"),
-                num(S, "energy.error_rel"), num(S, "energy.coupling_J"), num(S, "energy.initial_J"),
-                num(S, "cycles"), r.wall_s);
+                v, static_cast<double>(S.penetrated), static_cast<double>(S.eroded_elements),
+                S.penetration_mass_beyond_fraction, S.force_peak_N, S.force_mean_N, S.impulse_N_s,
+                S.impulse_ratio_to_mV0, S.energy_error_rel, S.energy_coupling_J, S.energy_initial_J,
+                static_cast<double>(S.cycles), r.wall_s);
     EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
     EXPECT_TRUE(std::filesystem::exists(dir / "histories.csv"));
-    EXPECT_LT(std::abs(num(S, "energy.error_rel")), 1e-3);
+    EXPECT_LT(std::abs(S.energy_error_rel), 1e-3);
     if (std::getenv("SI_COUPLED_VELOCITIES") || std::getenv("SI_COUPLED_ELEMENTS") ||
         std::getenv("SI_COUPLED_CELL_M") || std::getenv("SI_COUPLED_CASE"))
       continue; // a study: the bands below hold for the shipped coarse case only
-    const double ratio = num(S, "impulse.ratio_to_mV0");
+    const double ratio = S.impulse_ratio_to_mV0;
     if (v == 100) {
-      EXPECT_EQ(num(S, "penetrated"), 0);
-      EXPECT_EQ(num(S, "eroded_elements"), 0);
-      EXPECT_LT(num(S, "penetration.mass_through_fraction"), 1e-3);
+      EXPECT_FALSE(S.penetrated);
+      EXPECT_EQ(S.eroded_elements, 0);
+      EXPECT_LT(S.penetration_mass_through_fraction, 1e-3);
       EXPECT_GT(ratio, 0.75);
       EXPECT_LT(ratio, 1.05);
     } else if (v == 250) {
-      EXPECT_EQ(num(S, "penetrated"), 1);
-      EXPECT_GE(num(S, "eroded_elements"), 4);
-      EXPECT_LE(num(S, "eroded_elements"), 40);
-      EXPECT_GT(num(S, "penetration.mass_through_fraction"), 0.5);
+      EXPECT_TRUE(S.penetrated);
+      EXPECT_GE(S.eroded_elements, 4);
+      EXPECT_LE(S.eroded_elements, 40);
+      EXPECT_GT(S.penetration_mass_through_fraction, 0.5);
       EXPECT_LT(ratio, 0.5);
     }
   }

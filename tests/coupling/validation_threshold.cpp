@@ -10,7 +10,7 @@
 // velocity) and prints the table for docs/threshold.md. The paper's numbers are compared in
 // the docs, not asserted: the coarse grid is not the paper's resolution.
 #include "driver/threshold.hpp"
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,8 +1,8 @@
 // Determinism of the coupled run: two identical short runs of the coarse plate, and 1 versus 2
 // threads, give bitwise identical histories (every column, every cycle). The first difference
 // is reported by column and cycle, which is what localises a race or uninitialised memory.
-#include "driver/coupled_run.hpp"
-#include "io/case_file.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
 
 #include <cstdlib>
 #include <cstring>

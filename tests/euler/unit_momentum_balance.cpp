@@ -3,8 +3,8 @@
 // through outflow faces + momentum discarded (set-up constraints, massless nodes). Asserts the
 // balance per phase and in the histories, and that nothing is discarded, so the plate impulse
 // is the momentum the gelatin actually lost.
-#include "driver/run_case.hpp"
-#include "io/case_file.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,21 +81,17 @@ TEST(MomentumBalance, HistoriesCloseOnCoarsePlate) {
   ASSERT_NE(bal, nullptr);
   double worst = 0;
   for (double v : bal->values) worst = std::max(worst, std::abs(v));
-  auto get = [&](const char* k) {
-    for (const auto& [key, v] : r.summary.entries)
-      if (key == k) return std::get<double>(v);
-    return std::nan("");
-  };
+  const auto& S = r.summary;
   std::printf("fractions of m V0 at t_N = 1.2: walls %.4f, gelatin %.4f, outflow %.4f, discarded "
               "%.2e; worst balance error %.1e\n",
-              get("momentum.walls_ratio"), get("momentum.gelatin_ratio"),
-              get("momentum.outflow_ratio"), get("momentum.discarded_ratio"), worst);
+              S.momentum_walls_ratio, S.momentum_gelatin_ratio, S.momentum_outflow_ratio,
+              S.momentum_discarded_ratio, worst);
   EXPECT_LT(worst, 1e-9);
-  EXPECT_LT(std::abs(get("momentum.discarded_ratio")), 1e-12);
+  EXPECT_LT(std::abs(S.momentum_discarded_ratio), 1e-12);
   // The plate impulse in the metrics is the wall's share of the balance.
   EXPECT_NEAR(si::driver::rigid_plate_metrics(r.history).impulse_ratio,
-              get("momentum.walls_ratio") *
-                  (get("projectile.mass_kg") /
+              S.momentum_walls_ratio *
+                  (S.projectile_mass_kg /
                    (c.projectile.density_kg_m3 * M_PI * 0.25 * c.projectile.diameter_m *
                     c.projectile.diameter_m * c.projectile.length_m)),
               1e-6);

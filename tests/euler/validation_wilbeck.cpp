@@ -3,9 +3,9 @@
 // targets: impulse within 3 % of m V0, plateau P_N within 10 % of 1, peak P_N within 10 % of the
 // 10 % porosity column of wilbeck-theory.csv, load ending near t_N = 1. Writes the P_N(t_N)
 // tables to SI_BINARY_DIR/validation_wilbeck/ (docs/validation.md lists the command).
-#include "driver/run_case.hpp"
-#include "io/case_file.hpp"
-#include "io/history_io.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
+#include "io/results/history_io.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -43,16 +43,12 @@ TEST_P(Wilbeck, CalibratedModelMatchesTheory) {
   si::RunObserver obs;
   const auto r = si::driver::simulate(c, obs, opt);
   const auto m = si::driver::rigid_plate_metrics(r.history);
-  auto get = [&](const char* k) {
-    for (const auto& [key, v] : r.summary.entries)
-      if (key == k) return std::get<double>(v);
-    return std::nan("");
-  };
+  const auto& S = r.summary;
   // Where m V0 (the model's mass) went: plate, gelatin still moving, out of the grid.
   std::printf("V0 = %d m/s: momentum of m V0: plate %.4f, gelatin %.4f, outflow %.4f, balance "
               "error %.1e\n",
-              t.v, get("momentum.walls_ratio"), get("momentum.gelatin_ratio"),
-              get("momentum.outflow_ratio"), get("momentum.balance_rel"));
+              t.v, S.momentum_walls_ratio, S.momentum_gelatin_ratio, S.momentum_outflow_ratio,
+              S.momentum_balance_rel.value_or(std::nan("")));
   std::printf("V0 = %d m/s: peak P_N %.2f (target %.2f, %+.1f %%), plateau %.3f, impulse/mV0 "
               "%.4f, load end t_N %.2f, energy error %.1e, %lld cycles, %.1f s\n",
               t.v, m.peak_P_N, t.peak, 100 * (m.peak_P_N / t.peak - 1), m.plateau_P_N,
@@ -66,9 +62,9 @@ TEST_P(Wilbeck, CalibratedModelMatchesTheory) {
   for (std::size_t i = 0; i < r.history.rows(); ++i)
     out << tn->values[i] << ',' << pn->values[i] << ',' << fn->values[i] << ',' << im->values[i]
         << '\n';
-  EXPECT_NEAR(m.impulse_ratio, 1.0, 0.03);             // m = rho0 A l (theory)
-  EXPECT_NEAR(get("momentum.walls_ratio"), 1.0, 0.03); // m = the grid's gelatin mass
-  EXPECT_LT(std::abs(get("momentum.balance_rel")), 1e-9);
+  EXPECT_NEAR(m.impulse_ratio, 1.0, 0.03);        // m = rho0 A l (theory)
+  EXPECT_NEAR(S.momentum_walls_ratio, 1.0, 0.03); // m = the grid's gelatin mass
+  EXPECT_LT(std::abs(S.momentum_balance_rel.value_or(std::nan(""))), 1e-9);
   EXPECT_NEAR(m.plateau_P_N, 1.0, 0.10);
   EXPECT_NEAR(m.peak_P_N, t.peak, 0.10 * t.peak);
   EXPECT_GT(m.load_end_t_N, 0.85);

@@ -1,7 +1,7 @@
 // Quarter-symmetry and full models of the coarse rigid-plate case agree within 2 % on peak,
 // plateau and impulse (the full model's probe is the mean of the 4 cells around the axis).
-#include "driver/run_case.hpp"
-#include "io/case_file.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // The whole window, driven through its actions like a user would: open a case, run it to the
 // end, read the view's pixels and the plots, cancel a run, reject a bad field, export, compare.
-#include "io/history_io.hpp"
+#include "io/results/history_io.hpp"
 #include "render/colour_maps.hpp"
 #include "render/renderer.hpp"
 #include "studio/case_form.hpp"

@@ -1,10 +1,9 @@
 // The worker: a run in a QThread reports progress and frames through queued signals, pauses,
 // cancels promptly and leaves a readable histories.csv; the case form rejects bad input.
-#include "driver/coupled_run.hpp"
-#include "driver/run_case.hpp"
-#include "io/case_file.hpp"
-#include "io/history_io.hpp"
-#include "io/results_reader.hpp"
+#include "driver/run.hpp"
+#include "io/case/case_file.hpp"
+#include "io/results/history_io.hpp"
+#include "io/results/results_reader.hpp"
 #include "studio/case_form.hpp"
 #include "studio/case_io.hpp"
 #include "studio/case_preview.hpp"

@@ -1,4 +1,4 @@
-si_module_tests(io LIBS si::io)
+si_module_tests(io LIBS si::results)
 
 # Real ParaView opens two fresh runs (scripts/paraview-check.sh, tests/io/paraview_check.py).
 # Label `paraview`, outside the default unit|verification|gui set: CI has no ParaView. Skips (77)

@@ -1,7 +1,7 @@
 // Every class of bad case input gives an si::InputError naming the file, the line of the offending
 // key, the key, the value given and what is accepted.
 #include "core/error.hpp"
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 #include "support_case.hpp"
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 // Case files: shipped cases validate, defaults, material resolution, overrides, round trip.
 #include "core/error.hpp"
-#include "io/case_file.hpp"
-#include "io/material_file.hpp"
+#include "io/case/case_file.hpp"
+#include "io/case/material_file.hpp"
 #include "support_case.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // The data folder is found at run time: $SI_DATA_DIR first, else share/softimpact next to or
 // above the executable (the build folder's link to resources/), never a compiled-in path.
-#include "io/data_dir.hpp"
-#include "io/file_util.hpp"
+#include "io/case/data_dir.hpp"
+#include "io/case/file_util.hpp"
 
 #include <cstdlib>
 #include <filesystem>

@@ -2,9 +2,9 @@
 // exactly as written, from the files and from frames in memory; bad input names file and choices.
 #include "../render/synthetic_frames.hpp"
 #include "core/error.hpp"
-#include "io/field_history.hpp"
-#include "io/history_io.hpp"
-#include "io/results_writer.hpp"
+#include "io/results/field_history.hpp"
+#include "io/results/history_io.hpp"
+#include "io/results/results_writer.hpp"
 
 #include <cmath>
 #include <filesystem>

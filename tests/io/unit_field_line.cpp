@@ -2,7 +2,7 @@
 // are interpolated trilinearly (exact for a linear field), samples outside are flagged, and bad
 // fields or components are input errors that list what exists.
 #include "core/error.hpp"
-#include "io/field_line.hpp"
+#include "io/results/field_line.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // histories.csv, summary.json and atomic writes.
 #include "core/error.hpp"
-#include "io/file_util.hpp"
-#include "io/history_io.hpp"
+#include "io/case/file_util.hpp"
+#include "io/results/history_io.hpp"
 #include "support_case.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Material files: shipped values, exact write/read round trips, and bad input.
 #include "core/error.hpp"
-#include "io/material_file.hpp"
+#include "io/case/material_file.hpp"
 #include "support_case.hpp"
 
 #include <cmath>

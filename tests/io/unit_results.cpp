@@ -3,9 +3,9 @@
 // writer killed with SIGKILL mid-run leaves a .pvd that lists only complete, readable frames.
 #include "../render/synthetic_frames.hpp"
 #include "core/error.hpp"
-#include "io/results_reader.hpp"
-#include "io/results_writer.hpp"
-#include "io/vtk_frame.hpp"
+#include "io/results/results_reader.hpp"
+#include "io/results/results_writer.hpp"
+#include "io/results/vtk_frame.hpp"
 
 #include <chrono>
 #include <filesystem>

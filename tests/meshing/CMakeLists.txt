@@ -1,1 +1,1 @@
-si_module_tests(meshing LIBS si::meshing si::io)
+si_module_tests(meshing LIBS si::meshing si::results)

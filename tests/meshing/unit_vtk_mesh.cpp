@@ -1,5 +1,5 @@
 // The mesh writers: what ParaView reads back is what was meshed.
-#include "io/vtk_mesh.hpp"
+#include "io/results/vtk_mesh.hpp"
 #include "meshing/projectile.hpp"
 #include "meshing/targets.hpp"
 

@@ -1,1 +1,1 @@
-si_module_tests(render LIBS si::render si::io)
+si_module_tests(render LIBS si::render si::results)

@@ -2,7 +2,7 @@
 // Internal: the TOML form of materials, shared by material files and the inline overrides of a
 // case file ([projectile.resolved], [target.resolved]).
 #include "core/case.hpp"
-#include "io/toml_reader.hpp"
+#include "io/case/toml_reader.hpp"
 
 #include <string>
 

@@ -1,8 +1,8 @@
-#include "io/material_file.hpp"
+#include "io/case/material_file.hpp"
 
-#include "io/file_util.hpp"
-#include "io/toml_material.hpp"
-#include "io/toml_reader.hpp"
+#include "io/case/file_util.hpp"
+#include "io/case/toml_material.hpp"
+#include "io/case/toml_reader.hpp"
 
 #include <cmath>
 #include <fmt/core.h>

@@ -1,4 +1,4 @@
-#include "io/toml_reader.hpp"
+#include "io/case/toml_reader.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -1,4 +1,4 @@
-#include "io/vtk_frame.hpp"
+#include "io/results/vtk_frame.hpp"
 
 #include <stdexcept>
 #include <vtkCellArray.h>

@@ -1,4 +1,4 @@
-#include "io/vtk_mesh.hpp"
+#include "io/results/vtk_mesh.hpp"
 
 #include <fmt/core.h>
 #include <stdexcept>

@@ -1,7 +1,7 @@
-#include "io/results_writer.hpp"
+#include "io/results/results_writer.hpp"
 
-#include "io/file_util.hpp"
-#include "io/vtk_frame.hpp"
+#include "io/case/file_util.hpp"
+#include "io/results/vtk_frame.hpp"
 
 #include <chrono>
 #include <fmt/core.h>

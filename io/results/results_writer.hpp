@@ -4,7 +4,7 @@
 // rewritten after each frame, so a run killed at any moment leaves a folder whose .pvd lists only
 // complete, readable frames.
 #include "core/frame.hpp"
-#include "io/file_util.hpp"
+#include "io/case/file_util.hpp"
 
 #include <cstddef>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "io/field_line.hpp"
+#include "io/results/field_line.hpp"
 
 #include "core/error.hpp"
 

@@ -1,7 +1,7 @@
-#include "io/history_io.hpp"
+#include "io/results/history_io.hpp"
 
 #include "core/error.hpp"
-#include "io/file_util.hpp"
+#include "io/case/file_util.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -1,6 +1,6 @@
-#include "io/data_dir.hpp"
+#include "io/case/data_dir.hpp"
 
-#include "io/file_util.hpp"
+#include "io/case/file_util.hpp"
 
 #include <cstdlib>
 #include <string>

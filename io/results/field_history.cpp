@@ -1,7 +1,7 @@
-#include "io/field_history.hpp"
+#include "io/results/field_history.hpp"
 
 #include "core/error.hpp"
-#include "io/vtk_frame.hpp"
+#include "io/results/vtk_frame.hpp"
 
 #include <cmath>
 #include <fmt/core.h>

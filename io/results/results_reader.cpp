@@ -1,7 +1,7 @@
-#include "io/results_reader.hpp"
+#include "io/results/results_reader.hpp"
 
 #include "core/error.hpp"
-#include "io/vtk_frame.hpp"
+#include "io/results/vtk_frame.hpp"
 
 #include <algorithm>
 #include <cmath>

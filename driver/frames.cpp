@@ -1,4 +1,4 @@
-#include "driver/euler_frame.hpp"
+#include "driver/frames.hpp"
 
 namespace si::driver {
 
@@ -25,6 +25,25 @@ GridFrame euler_grid_frame(const euler::EulerSolver& s) {
     for (int d = 0; d < 3; ++d) vel.values[3 * n + d] = s.velocity(d)[n];
   g.point_fields.push_back(std::move(vel));
   return g;
+}
+
+std::shared_ptr<Frame> rigid_plate_frame(const euler::EulerSolver& s, double t_shift) {
+  auto fr = std::make_shared<Frame>();
+  fr->time = s.time() - t_shift;
+  fr->cycle = s.cycle();
+  fr->grid = euler_grid_frame(s);
+  return fr;
+}
+
+std::shared_ptr<Frame> coupled_frame(const CoupledModel& m) {
+  auto fr = std::make_shared<Frame>();
+  fr->time = m.stepper->time();
+  fr->cycle = m.stepper->cycle();
+  ShellFrame sf;
+  m.shell->fill_frame(sf);
+  fr->shell = std::move(sf);
+  fr->grid = euler_grid_frame(*m.euler);
+  return fr;
 }
 
 } // namespace si::driver

@@ -1,9 +1,9 @@
-#include "io/case_file.hpp"
+#include "io/case/case_file.hpp"
 
-#include "io/data_dir.hpp"
-#include "io/material_file.hpp"
-#include "io/toml_material.hpp"
-#include "io/toml_reader.hpp"
+#include "io/case/data_dir.hpp"
+#include "io/case/material_file.hpp"
+#include "io/case/toml_material.hpp"
+#include "io/case/toml_reader.hpp"
 
 #include <algorithm>
 #include <cmath>

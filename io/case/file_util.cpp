@@ -1,4 +1,4 @@
-#include "io/file_util.hpp"
+#include "io/case/file_util.hpp"
 
 #include <cerrno>
 #include <cstdio>

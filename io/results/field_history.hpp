@@ -3,7 +3,7 @@
 // of a picked element): the value of a cell or point field at every output time.
 #include "core/frame.hpp"
 #include "core/history.hpp"
-#include "io/results_reader.hpp"
+#include "io/results/results_reader.hpp"
 
 #include <cstddef>
 #include <string>

@@ -1,0 +1,224 @@
+#include "driver/observables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace si::driver {
+
+RigidPlateMetrics rigid_plate_metrics(const History& h) {
+  RigidPlateMetrics m;
+  const auto* tn = h.find("t_N");
+  const auto* pn = h.find("P_N");
+  const auto* fn = h.find("F_N");
+  const auto* imp = h.find("impulse");
+  const auto* ee = h.find("energy_error_rel");
+  if (!tn || !pn || h.rows() == 0) return m;
+  double sum = 0, w = 0;
+  for (std::size_t i = 0; i < h.rows(); ++i) {
+    const double t = tn->values[i], p = pn->values[i];
+    if (p > m.peak_P_N) m.peak_P_N = p, m.peak_t_N = t;
+    if (i > 0 && t >= 0.25 && t <= 0.75) {
+      const double dt = t - tn->values[i - 1];
+      sum += p * dt;
+      w += dt;
+    }
+    if (fn && fn->values[i] > 0.2) m.load_end_t_N = t;
+  }
+  m.plateau_P_N = w > 0 ? sum / w : 0;
+  if (imp) {
+    // impulse / (m V0) = nondimensional impulse / 2 with F_N = F / (0.5 rho V^2 A) integrated
+    // over t_N (the m V0 of the theory: m = rho0 A l).
+    double i_n = 0;
+    for (std::size_t i = 1; i < h.rows(); ++i)
+      i_n += fn->values[i] * (tn->values[i] - tn->values[i - 1]);
+    m.impulse_ratio = 0.5 * i_n;
+  }
+  if (ee) m.energy_error_rel = ee->values.back();
+  return m;
+}
+
+HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> planes) {
+  const std::size_t ne = s.num_elements();
+  std::vector<int> parent(ne), first(s.num_nodes(), -1);
+  for (std::size_t e = 0; e < ne; ++e) parent[e] = static_cast<int>(e);
+  const auto root = [&](int e) {
+    while (parent[e] != e) e = parent[e] = parent[parent[e]];
+    return e;
+  };
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (!s.eroded_[e]) continue;
+    for (int n : s.quads_[e]) {
+      if (first[n] < 0) {
+        first[n] = static_cast<int>(e);
+        continue;
+      }
+      const int a = root(static_cast<int>(e)), b = root(first[n]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b); // deterministic: smaller index wins
+    }
+  }
+  // A cluster that touches a symmetry plane continues in the mirrored part: it stands for 2
+  // (4 at both planes) of itself; one that does not has its copies there, counted as clusters.
+  std::vector<std::uint8_t> touches(ne, 0); // bit 0: x = 0, bit 1: y = 0 (per root)
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (!s.eroded_[e]) continue;
+    for (int n : s.quads_[e]) {
+      if (planes[0] && on_symmetry_plane(s.x0_[n])) touches[root(static_cast<int>(e))] |= 1;
+      if (planes[1] && on_symmetry_plane(s.y0_[n])) touches[root(static_cast<int>(e))] |= 2;
+    }
+  }
+  const double copies = (planes[0] ? 2.0 : 1.0) * (planes[1] ? 2.0 : 1.0);
+  std::vector<double> area(ne, 0.0);
+  std::vector<long long> count(ne, 0);
+  HoleStats h;
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (!s.eroded_[e]) continue;
+    const auto& q = s.quads_[e];
+    const double d1[3] = {s.x0_[q[2]] - s.x0_[q[0]], s.y0_[q[2]] - s.y0_[q[0]],
+                          s.z0_[q[2]] - s.z0_[q[0]]};
+    const double d2[3] = {s.x0_[q[3]] - s.x0_[q[1]], s.y0_[q[3]] - s.y0_[q[1]],
+                          s.z0_[q[3]] - s.z0_[q[1]]};
+    const double cx = d1[1] * d2[2] - d1[2] * d2[1], cy = d1[2] * d2[0] - d1[0] * d2[2],
+                 cz = d1[0] * d2[1] - d1[1] * d2[0];
+    const double a = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+    const int r = root(static_cast<int>(e));
+    const double images = ((touches[r] & 1) ? 2.0 : 1.0) * ((touches[r] & 2) ? 2.0 : 1.0);
+    if (count[r] == 0) h.clusters += static_cast<long long>(copies / images);
+    const long long mult = static_cast<long long>(images);
+    area[r] += a * images, count[r] += mult, h.area_m2 += a * copies;
+  }
+  for (std::size_t e = 0; e < ne; ++e)
+    if (count[e] > h.largest_elements || (count[e] == h.largest_elements && area[e] > h.largest_m2))
+      h.largest_elements = count[e], h.largest_m2 = area[e];
+  return h;
+}
+
+namespace {
+
+/// Height of the back-face reference per grid column: the z of the element whose centroid is
+/// nearest in x, y among those whose x-y box holds the column centre (eroded ones included, so
+/// a hole still has a face); NaN where no element covers the column. `intact`: per column, 1
+/// where that element is not eroded.
+std::vector<double> column_surface(const CoupledModel& m, std::vector<std::uint8_t>& intact) {
+  const GridSpec& grid = m.grid;
+  const int nx = grid.cells[0], ny = grid.cells[1];
+  const double h = grid.spacing[0];
+  std::vector<double> zs(static_cast<std::size_t>(nx) * ny,
+                         std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> best(zs.size(), std::numeric_limits<double>::infinity());
+  intact.assign(zs.size(), 0);
+  const auto& s = *m.shell;
+  for (std::size_t e = 0; e < s.num_elements(); ++e) {
+    const auto& q = s.quads_[e];
+    double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, cx = 0, cy = 0, cz = 0;
+    for (int n : q) {
+      x0 = std::min(x0, s.nx_[n]), x1 = std::max(x1, s.nx_[n]);
+      y0 = std::min(y0, s.ny_[n]), y1 = std::max(y1, s.ny_[n]);
+      cx += 0.25 * s.nx_[n], cy += 0.25 * s.ny_[n], cz += 0.25 * s.nz_[n];
+    }
+    const int i0 = std::max(0, static_cast<int>(std::ceil((x0 - grid.origin[0]) / h - 0.5)));
+    const int i1 = std::min(nx - 1, static_cast<int>(std::floor((x1 - grid.origin[0]) / h - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil((y0 - grid.origin[1]) / h - 0.5)));
+    const int j1 = std::min(ny - 1, static_cast<int>(std::floor((y1 - grid.origin[1]) / h - 0.5)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const double px = grid.origin[0] + (i + 0.5) * h, py = grid.origin[1] + (j + 0.5) * h;
+        const double d2 = (px - cx) * (px - cx) + (py - cy) * (py - cy);
+        const std::size_t col_ix = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+        if (!(d2 < best[col_ix])) continue;
+        best[col_ix] = d2, zs[col_ix] = cz;
+        intact[col_ix] = s.eroded_[e] ? 0 : 1;
+      }
+  }
+  return zs;
+}
+
+/// Mean z-velocity of cell (i, j, k): the average of its 8 nodes.
+double cell_uz(const euler::EulerSolver& s, int i, int j, int k) {
+  const auto uz = s.velocity(2);
+  double u = 0;
+  for (int c = 0; c < 8; ++c) u += uz[s.node_index(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2))];
+  return 0.125 * u;
+}
+
+} // namespace
+
+GelatinState gelatin_state(const CoupledModel& md, double thickness_m) {
+  const GridSpec& grid = md.grid;
+  const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
+  const double h = grid.spacing[0];
+  std::vector<std::uint8_t> intact;
+  const std::vector<double> zs = column_surface(md, intact);
+  const double off = 0.5 * thickness_m + h;
+  const auto m = md.euler->mass(0);
+  GelatinState g;
+  for (int k = 0; k < nz; ++k) {
+    const double zc = grid.origin[2] + (k + 0.5) * h;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double mc = m[grid.index(i, j, k)];
+        if (mc == 0) continue;
+        const std::size_t col = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+        const double z = zs[col];
+        const double p = -mc * cell_uz(*md.euler, i, j, k);   // toward the target (-z) positive
+        const bool beyond = std::isfinite(z) && zc < z - off; // NaN: no element covers it
+        if (beyond) g.beyond_kg += mc, g.beyond_p += p;
+        if (beyond && zc < z - off - h && intact[col]) g.leaked_kg += mc;
+        if (beyond && p > 0)
+          g.through_kg += mc, g.through_p += p;
+        else if (p > 0)
+          g.toward_p += p;
+      }
+  }
+  return g;
+}
+
+std::array<double, 3> boundary_layer_mass(const CoupledModel& md) {
+  const GridSpec& grid = md.grid;
+  const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
+  const auto m = md.euler->mass(0);
+  double bottom = 0, all = 0, pb = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const bool lat = (i == 0 && !md.planes[0]) || (j == 0 && !md.planes[1]) || i == nx - 1 ||
+                         j == ny - 1 || k == nz - 1;
+        if (!lat && k != 0) continue;
+        const double mc = m[grid.index(i, j, k)];
+        all += mc;
+        if (k == 0 && mc > 0) bottom += mc, pb -= mc * cell_uz(*md.euler, i, j, k);
+      }
+  return {bottom, all, pb};
+}
+
+std::array<double, 3> whole_target(const CoupledModel& m, const std::array<double, 3>& v) {
+  return {m.planes[0] ? 0.0 : m.sf * v[0], m.planes[1] ? 0.0 : m.sf * v[1], m.sf * v[2]};
+}
+
+double node_reaction(const CoupledModel& m, int n) {
+  if (n < 0) return 0;
+  const std::size_t i = static_cast<std::size_t>(n);
+  const auto& s = *m.shell;
+  // Support and spring forces on the node (one of the two is zero on an edge node).
+  std::array<double, 3> r{};
+  for (int d = 0; d < 3; ++d) r[d] = s.reaction_[3 * i + d] + s.fspr_[3 * i + d];
+  for (int a = 0; a < 2; ++a) {
+    if (!m.planes[a] || !on_symmetry_plane(a == 0 ? s.x0_[i] : s.y0_[i])) continue;
+    for (int d = 0; d < 3; ++d) r[d] = d == a ? 0.0 : 2.0 * r[d];
+  }
+  return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+}
+
+std::pair<double, double> erosion_measure_max(const shell::ShellSolver& s) {
+  const auto em = s.erosion_measure_max();
+  double em_r = 0;
+  if (em.second >= 0) {
+    double cx = 0, cy = 0, cz = 0;
+    for (int n : s.quads_[static_cast<std::size_t>(em.second)])
+      cx += 0.25 * s.x0_[n], cy += 0.25 * s.y0_[n], cz += 0.25 * s.z0_[n];
+    em_r = std::sqrt(cx * cx + cy * cy + cz * cz);
+  }
+  return {em.first, em_r};
+}
+
+} // namespace si::driver

@@ -1,0 +1,18 @@
+# si_case: case and material files (toml++), the data folder and the file utilities (atomic
+# writes) that both io libraries use. si_results: what a run writes and reads back (VTK XML,
+# CSV, JSON). Neither holds physics; the solver never links them.
+add_library(si_case STATIC)
+add_library(si::case ALIAS si_case)
+si_export_folder(si_case io/case io/case)
+target_link_libraries(si_case PUBLIC si::solver fmt::fmt tomlplusplus::tomlplusplus
+                              PRIVATE si::warnings)
+file(GLOB SI_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case/*.cpp)
+target_sources(si_case PRIVATE ${SI_CASE_SOURCES})
+
+add_library(si_results STATIC)
+add_library(si::results ALIAS si_results)
+si_export_folder(si_results io/results io/results)
+target_link_libraries(si_results PUBLIC si::case fmt::fmt nlohmann_json::nlohmann_json
+                                 ${VTK_LIBRARIES} PRIVATE si::warnings)
+file(GLOB SI_RESULTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp)
+target_sources(si_results PRIVATE ${SI_RESULTS_SOURCES})
