@@ -280,13 +280,19 @@ bool TableReader::read(std::string_view key, std::string& out,
   return true;
 }
 
-bool TableReader::read(std::string_view key, std::vector<double>& out, const NumberCheck& check) {
+const toml::array* TableReader::array_at(std::string_view key, std::string_view expected) {
   const toml::node* n = get(key);
-  if (!n) return false;
+  if (!n) return nullptr;
   const auto* a = n->as_array();
   if (!a)
     fail(key, n,
-         fmt::format("expected an array of numbers, got {} {}", type_name(*n), describe_value(*n)));
+         fmt::format("expected {}, got {} {}", expected, type_name(*n), describe_value(*n)));
+  return a;
+}
+
+bool TableReader::read(std::string_view key, std::vector<double>& out, const NumberCheck& check) {
+  const toml::array* a = array_at(key, "an array of numbers");
+  if (!a) return false;
   std::vector<double> v;
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::node& e = *a->get(i);
@@ -297,12 +303,8 @@ bool TableReader::read(std::string_view key, std::vector<double>& out, const Num
 }
 
 bool TableReader::read(std::string_view key, std::vector<std::string>& out) {
-  const toml::node* n = get(key);
-  if (!n) return false;
-  const auto* a = n->as_array();
-  if (!a)
-    fail(key, n,
-         fmt::format("expected an array of strings, got {} {}", type_name(*n), describe_value(*n)));
+  const toml::array* a = array_at(key, "an array of strings");
+  if (!a) return false;
   std::vector<std::string> v;
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::node& e = *a->get(i);
@@ -318,18 +320,13 @@ bool TableReader::read(std::string_view key, std::vector<std::string>& out) {
 
 bool TableReader::read_fixed(std::string_view key, std::vector<double>& out, std::size_t n_expected,
                              const NumberCheck& check, bool integers) {
-  const toml::node* n = get(key);
-  if (!n) return false;
-  const auto* a = n->as_array();
   const char* what = integers ? "integers" : "numbers";
-  if (!a)
-    fail(key, n,
-         fmt::format("expected an array of {} {}, got {} {}", n_expected, what, type_name(*n),
-                     describe_value(*n)));
+  const toml::array* a = array_at(key, fmt::format("an array of {} {}", n_expected, what));
+  if (!a) return false;
   if (a->size() != n_expected)
-    fail(key, n,
+    fail(key, a,
          fmt::format("expected an array of {} {}, got {} element(s): {}", n_expected, what,
-                     a->size(), describe_value(*n)));
+                     a->size(), describe_value(*a)));
   out.clear();
   for (std::size_t i = 0; i < a->size(); ++i)
     out.push_back(number(fmt::format("{}[{}]", key, i), *a->get(i), check, integers));

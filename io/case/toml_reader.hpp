@@ -107,6 +107,8 @@ public:
   const toml::table& raw() const { return table_; }
 
 private:
+  /// The array at `key`; nullptr when absent; a failure naming `expected` when not an array.
+  const toml::array* array_at(std::string_view key, std::string_view expected);
   bool read_fixed(std::string_view key, std::vector<double>& out, std::size_t n,
                   const NumberCheck& check, bool integers = false);
   double number(std::string_view key, const toml::node& node, const NumberCheck& check,

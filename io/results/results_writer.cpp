@@ -89,20 +89,23 @@ FrameWriteStats ResultWriter::write_frame(const Frame& frame) {
   FrameWriteStats stats;
   const std::string index = fmt::format("{:04d}", frames_);
   std::vector<PvdEntry> added;
-  if (frame.shell) {
-    const std::string file = "shell_" + index + ".vtu";
-    std::tie(stats.shell_bytes, stats.shell_seconds) = write_piece<vtkXMLUnstructuredGridWriter>(
-        [&] { return shell_to_vtk(*frame.shell, frame.time, frame.cycle); }, dir_ / file,
-        options_.compress);
-    added.push_back({frame.time, 0, "shell", file});
-  }
-  if (frame.grid) {
-    const std::string file = "euler_" + index + ".vti";
-    std::tie(stats.grid_bytes, stats.grid_seconds) = write_piece<vtkXMLImageDataWriter>(
-        [&] { return grid_to_vtk(*frame.grid, frame.time, frame.cycle); }, dir_ / file,
-        options_.compress);
-    added.push_back({frame.time, 1, "euler", file});
-  }
+  // One piece per part: its file, its size and time in the stats, its line in the collection.
+  const auto piece = [&]<class Writer>(Writer*, const char* part, int id, const char* ext,
+                                       auto&& make, auto& bytes, auto& seconds) {
+    const std::string file = std::string(part) + "_" + index + ext;
+    std::tie(bytes, seconds) = write_piece<Writer>(make, dir_ / file, options_.compress);
+    added.push_back({frame.time, id, part, file});
+  };
+  if (frame.shell)
+    piece(
+        static_cast<vtkXMLUnstructuredGridWriter*>(nullptr), "shell", 0, ".vtu",
+        [&] { return shell_to_vtk(*frame.shell, frame.time, frame.cycle); }, stats.shell_bytes,
+        stats.shell_seconds);
+  if (frame.grid)
+    piece(
+        static_cast<vtkXMLImageDataWriter*>(nullptr), "euler", 1, ".vti",
+        [&] { return grid_to_vtk(*frame.grid, frame.time, frame.cycle); }, stats.grid_bytes,
+        stats.grid_seconds);
   // Times are written in the shortest form that reads back exactly. The collection is rewritten
   // only after the frame's files are complete, so it never lists a partial frame.
   auto entries = entries_;
