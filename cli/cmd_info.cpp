@@ -1,9 +1,10 @@
 // softimpact info: the fully resolved case (or every default) as TOML, with unit comments and a
-// short summary. The output is itself a valid case file.
+// short summary. The output is itself a valid case file. --keys: the case-key table itself.
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "driver/resources.hpp"
 #include "io/case_file.hpp"
+#include "io/case_keys.hpp"
 #include "shell/fabric58.hpp"
 
 #include <cstdio>
@@ -18,6 +19,7 @@ namespace {
 struct InfoOptions {
   std::string case_file;
   bool defaults = false;
+  bool keys = false;
 };
 
 /// The run's resource estimate (docs/performance.md, "Memory"), or why there is none.
@@ -91,12 +93,20 @@ void add_info_command(CLI::App& app) {
   cmd->add_option("case", opts->case_file, "case file (TOML), see docs/case-format.md");
   cmd->add_flag("--defaults", opts->defaults,
                 "print every case key with its default value and unit (a valid case file)");
+  cmd->add_flag("--keys", opts->keys,
+                "print the case-key table: every key with its type, unit, default, accepted "
+                "values and meaning");
   cmd->callback([opts] {
-    if (opts->defaults == !opts->case_file.empty())
+    const int given = int(opts->defaults) + int(opts->keys) + int(!opts->case_file.empty());
+    if (given != 1)
       throw si::InputError("softimpact info", 0, "",
-                           opts->defaults
-                               ? "give either a case file or --defaults, not both"
-                               : "give a case file or --defaults (softimpact info --help)");
+                           given > 1 ? "give one of a case file, --defaults or --keys"
+                                     : "give a case file, --defaults or --keys (softimpact info "
+                                       "--help)");
+    if (opts->keys) {
+      fmt::print("{}", si::io::case_keys_text());
+      return;
+    }
     if (opts->defaults) {
       fmt::print("{}", si::io::case_to_toml(si::io::default_case()));
       return;

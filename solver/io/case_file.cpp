@@ -1,5 +1,6 @@
 #include "io/case_file.hpp"
 
+#include "io/case_keys.hpp"
 #include "io/data_dir.hpp"
 #include "io/material_file.hpp"
 #include "io/toml_material.hpp"
@@ -17,19 +18,18 @@ using detail::format_double;
 using detail::quote;
 using detail::TableReader;
 
+// The names are the case keys' alternatives (case_keys.cpp).
 std::string_view to_string(TargetKind k) {
-  return k == TargetKind::rigid_plate ? "rigid_plate"
-         : k == TargetKind::half_ring ? "half_ring"
-                                      : "plate";
+  return choice_name(*find_case_key("target.kind"), static_cast<int>(k));
 }
 std::string_view to_string(BoundaryKind k) {
-  return k == BoundaryKind::springs ? "springs" : "fixed";
+  return choice_name(*find_case_key("target.boundary"), static_cast<int>(k));
 }
 std::string_view to_string(ImpactLocation k) {
-  return k == ImpactLocation::side ? "side" : "center";
+  return choice_name(*find_case_key("target.impact"), static_cast<int>(k));
 }
 std::string_view to_string(Symmetry k) {
-  return k == Symmetry::half ? "half" : k == Symmetry::quarter ? "quarter" : "none";
+  return choice_name(*find_case_key("euler.symmetry"), static_cast<int>(k));
 }
 
 std::filesystem::path material_path(const std::string& material,
@@ -42,8 +42,6 @@ std::filesystem::path material_path(const std::string& material,
 }
 
 namespace {
-
-constexpr double kMaxVelocity_m_s = 1000.0;
 
 std::string shipped_materials() {
   std::vector<std::string> names;
@@ -79,26 +77,40 @@ std::filesystem::path locate_material(TableReader& reader, std::string& material
   return p;
 }
 
-void read_run(TableReader& r, RunConfig& run, std::string& name) {
-  if (r.read("name", name)) {
-    const bool ok = std::all_of(name.begin(), name.end(), [](char ch) {
-      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
-    });
-    if (!ok || name == "." || name == "..")
-      r.fail("name", r.raw().get("name"),
-             fmt::format("value {} is not a valid case name (it names the output folder); "
-                         "accepted: letters, digits, '_', '-' and '.'",
-                         quote(name)));
-  }
-  r.read("end_time_s", run.end_time_s, detail::positive());
-  r.read("output_interval_s", run.output_interval_s, detail::positive());
-  r.read("dt_safety", run.dt_safety, detail::range(0.0, 1.0, true, false));
-  r.read("threads", run.threads, detail::non_negative());
-  r.read("max_cycles", run.max_cycles, detail::non_negative());
-  r.read("dt_min_fraction", run.dt_min_fraction, detail::range(0.0, 1.0, true, true));
-  r.read_enum("end_rule", run.end_rule,
-              {{"fixed", EndRule::fixed}, {"momentum", EndRule::momentum}});
+/// Reads key `k` (case_keys.cpp) of `r`'s table into `c` with the key's checks.
+void read_key(TableReader& r, const CaseKey& k, Case& c) {
+  const detail::NumberCheck check{[range = k.range](double v) { return range.contains(v); },
+                                  k.accepted.empty() ? k.range.text() : std::string(k.accepted)};
+  std::vector<std::string> names;
+  for (const KeyChoice& ch : k.choices) names.emplace_back(ch.name);
+  const bool given = std::visit(
+      Overload{[&](const FieldRef<std::string>& f) {
+                 return r.read(k.key, f.get(c), names, k.empty_ok);
+               },
+               [&](const EnumRef& f) {
+                 std::string s;
+                 if (!r.read(k.key, s, names)) return false;
+                 for (const KeyChoice& ch : k.choices)
+                   if (ch.name == s) f.set(c, ch.value);
+                 return true;
+               },
+               [&](const FieldRef<bool>& f) { return r.read(k.key, f.get(c)); },
+               [&](const FieldRef<std::vector<std::string>>& f) { return r.read(k.key, f.get(c)); },
+               [&](const auto& f) { return r.read(k.key, f.get(c), check); }},
+      k.field);
+  if (!given || !k.check) return;
+  if (const std::string why = k.check(c); !why.empty()) r.fail(k.key, r.raw().get(k.key), why);
+}
+
+/// Every key of the table's `section`, in the table's order (which is the order of the checks).
+void read_keys(TableReader& r, std::string_view section, Case& c) {
+  for (const CaseKey* k : section_keys(section)) read_key(r, *k, c);
+}
+
+void read_run(TableReader& r, Case& c) {
+  read_keys(r, "run", c);
   r.finish();
+  const RunConfig& run = c.run;
   if (run.output_interval_s > run.end_time_s)
     r.fail(r.has("output_interval_s") ? "output_interval_s" : "end_time_s",
            r.raw().get(r.has("output_interval_s") ? "output_interval_s" : "end_time_s"),
@@ -107,16 +119,13 @@ void read_run(TableReader& r, RunConfig& run, std::string& name) {
                        format_double(run.output_interval_s), format_double(run.end_time_s)));
 }
 
-void read_projectile(TableReader& r, ProjectileConfig& p, const std::filesystem::path& base_dir) {
-  r.read("length_m", p.length_m, detail::positive());
-  r.read("diameter_m", p.diameter_m, detail::positive());
-  const bool density_given = r.read("density_kg_m3", p.density_kg_m3, detail::positive());
-  r.read("velocity_m_s", p.velocity_m_s,
-         {[](double v) { return std::isfinite(v) && v > 0 && v <= kMaxVelocity_m_s; },
-          "0 < velocity_m_s <= 1000 (m/s, speed along -z)"});
-  r.read("material", p.material);
-  r.read("aim_point_m", p.aim_point_m);
-  r.read("standoff_m", p.standoff_m, detail::non_negative());
+// Hand code beyond the table: the material file each material key names, the nested material
+// tables [projectile.resolved] / [target.resolved] (their own reader, toml_material.hpp) and the
+// checks that span keys.
+void read_projectile(TableReader& r, Case& c, const std::filesystem::path& base_dir) {
+  ProjectileConfig& p = c.projectile;
+  read_keys(r, "projectile", c);
+  const bool density_given = r.has("density_kg_m3");
   const toml::table* over = r.table("resolved");
   r.finish();
 
@@ -148,27 +157,11 @@ void read_projectile(TableReader& r, ProjectileConfig& p, const std::filesystem:
     p.density_kg_m3 = p.resolved.density_kg_m3;
 }
 
-void read_target(TableReader& r, TargetConfig& t, const std::filesystem::path& base_dir) {
-  r.read_enum("kind", t.kind,
-              {{"plate", TargetKind::plate},
-               {"rigid_plate", TargetKind::rigid_plate},
-               {"half_ring", TargetKind::half_ring}});
-  r.read("side_m", t.side_m, detail::positive());
-  r.read("elements_per_side", t.elements_per_side, detail::at_least(1));
-  r.read("diameter_m", t.diameter_m, detail::positive());
-  r.read("width_m", t.width_m, detail::positive());
-  r.read("circumferential_elements", t.circumferential_elements, detail::at_least(1));
-  r.read("axial_elements", t.axial_elements, detail::at_least(1));
-  r.read_enum("impact", t.impact,
-              {{"center", ImpactLocation::center}, {"side", ImpactLocation::side}});
-  r.read("side_angle_deg", t.side_angle_deg, detail::range(0.0, 90.0, true, true));
-  r.read("thickness_m", t.thickness_m, detail::positive());
-  const bool layers_given = r.read("layers", t.layers, detail::at_least(1));
-  const bool angles_given =
-      r.read("layer_angles_deg", t.layer_angles_deg, detail::range(-180.0, 180.0, false, false));
-  r.read("material", t.material);
-  r.read_enum("boundary", t.boundary,
-              {{"fixed", BoundaryKind::fixed}, {"springs", BoundaryKind::springs}});
+void read_target(TableReader& r, Case& c, const std::filesystem::path& base_dir) {
+  TargetConfig& t = c.target;
+  read_keys(r, "target", c);
+  const bool layers_given = r.has("layers");
+  const bool angles_given = r.has("layer_angles_deg");
   const toml::table* springs = r.table("springs");
   const toml::table* over = r.table("resolved");
   r.finish();
@@ -190,14 +183,7 @@ void read_target(TableReader& r, TargetConfig& t, const std::filesystem::path& b
                        to_string(t.kind)));
   if (springs) {
     TableReader s(*springs, r.file(), r.full_key("springs"));
-    s.read("stiffness_N_m", t.springs.stiffness_N_m, detail::positive());
-    s.read("yield_force_N", t.springs.yield_force_N, detail::positive());
-    s.read("directions", t.springs.directions, {"inplane", "xyz"});
-    s.read("model", t.springs.model, {"per_node", "friction"});
-    s.read("friction_coefficient", t.springs.friction_coefficient, detail::positive());
-    s.read("clamp_line_load_N_m", t.springs.clamp_line_load_N_m, detail::positive());
-    s.read("clamped_faces", t.springs.clamped_faces, detail::range(1, 2, false, false));
-    s.read("slip_at_yield_m", t.springs.slip_at_yield_m, detail::positive());
+    read_keys(s, "target.springs", c);
     s.finish();
   }
   const std::filesystem::path file = locate_material(r, t.material, base_dir);
@@ -206,33 +192,6 @@ void read_target(TableReader& r, TargetConfig& t, const std::filesystem::path& b
     TableReader mr(*over, r.file(), r.full_key("resolved"));
     detail::read_fabric58(mr, t.resolved, false);
   }
-}
-
-void read_euler(TableReader& r, EulerConfig& e) {
-  r.read("cell_size_m", e.cell_size_m, detail::positive());
-  if (r.read("cells", e.cells, detail::non_negative())) {
-    const bool all_zero = e.cells == std::array<int, 3>{0, 0, 0};
-    const bool all_set = std::all_of(e.cells.begin(), e.cells.end(), [](int n) { return n >= 1; });
-    if (!all_zero && !all_set)
-      r.fail("cells", r.raw().get("cells"),
-             fmt::format("[{}, {}, {}] mixes zero and non-zero counts; accepted: [0, 0, 0] (sized "
-                         "from cell_size_m and the margins) or three counts >= 1",
-                         e.cells[0], e.cells[1], e.cells[2]));
-  }
-  r.read("lateral_margin_m", e.lateral_margin_m, detail::non_negative());
-  r.read("front_margin_m", e.front_margin_m, detail::non_negative());
-  r.read("back_margin_m", e.back_margin_m, detail::non_negative());
-  r.read_enum("symmetry", e.symmetry,
-              {{"none", Symmetry::none}, {"half", Symmetry::half}, {"quarter", Symmetry::quarter}});
-  r.finish();
-}
-
-void read_output(TableReader& r, OutputConfig& o) {
-  r.read("directory", o.directory, {}, true);
-  r.read("frames", o.frames);
-  r.read("images", o.images);
-  r.read("fields", o.fields);
-  r.finish();
 }
 
 /// Checks that need several sections: a symmetric model must be symmetric.
@@ -282,15 +241,6 @@ void check_symmetry(const Case& c, const toml::table& root, const std::string& f
                        format_double(a)));
 }
 
-std::string toml_array(const double* v, std::size_t n) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i) s += ", ";
-    s += format_double(v[i]);
-  }
-  return s + "]";
-}
-
 } // namespace
 
 Case parse_case(std::string_view text, const std::string& file_name_for_messages,
@@ -314,30 +264,21 @@ Case parse_case(std::string_view text, const std::string& file_name_for_messages
   const toml::table empty;
   {
     TableReader r(run ? *run : empty, file, "run");
-    read_run(r, c.run, c.name);
+    read_run(r, c);
   }
   {
     TableReader r(projectile ? *projectile : empty, file, "projectile");
-    read_projectile(r, c.projectile, base_dir);
+    read_projectile(r, c, base_dir);
   }
   {
     TableReader r(target ? *target : empty, file, "target");
-    read_target(r, c.target, base_dir);
+    read_target(r, c, base_dir);
   }
-  {
-    TableReader r(euler ? *euler : empty, file, "euler");
-    read_euler(r, c.euler);
-  }
-  {
-    TableReader r(output ? *output : empty, file, "output");
-    read_output(r, c.output);
-  }
-  if (coupling) {
-    TableReader r(*coupling, file, "coupling");
-    r.read("stiffness_factor", c.coupling.stiffness_factor, detail::positive());
-    r.read("vf_threshold", c.coupling.vf_threshold, detail::range(0.0, 1.0, true, true));
-    r.read("damping_ratio", c.coupling.damping_ratio, detail::non_negative());
-    r.read("points_per_edge", c.coupling.points_per_edge, detail::non_negative());
+  // [euler], [output], [coupling]: the table's keys, no cross-checks of their own.
+  for (const auto& [section, table] :
+       {std::pair{"euler", euler}, std::pair{"output", output}, std::pair{"coupling", coupling}}) {
+    TableReader r(table ? *table : empty, file, section);
+    read_keys(r, section, c);
     r.finish();
   }
   check_symmetry(c, root, file);
@@ -359,18 +300,11 @@ Case default_case() {
 }
 
 namespace {
-/// The [coupling] table of case_to_toml.
-std::string coupling_toml(const CouplingConfig& cp) {
-  std::string s = "\n[coupling]\n";
-  append_kv(s, "stiffness_factor", format_double(cp.stiffness_factor),
-            "1, penalty k = factor x K A_p / h, > 0");
-  append_kv(s, "vf_threshold", format_double(cp.vf_threshold),
-            "1, gelatin volume fraction that couples, in (0, 1)");
-  append_kv(s, "damping_ratio", format_double(cp.damping_ratio),
-            "1, penalty damping, fraction of critical, >= 0");
-  append_kv(s, "points_per_edge", std::to_string(cp.points_per_edge),
-            "coupling points per element edge, 0 = auto");
-  return s;
+/// `[section]` and its keys (case_keys.cpp), each with its unit comment.
+void append_section(std::string& s, const Case& c, std::string_view section) {
+  s += fmt::format("\n[{}]\n", section);
+  for (const CaseKey* k : section_keys(section))
+    append_kv(s, k->key, value_text(*k, c), k->comment);
 }
 } // namespace
 
@@ -379,96 +313,15 @@ std::string case_to_toml(const Case& c) {
   s += "# SoftImpact case (fully resolved: every key, materials inline). Format: "
        "docs/case-format.md\n";
   if (!c.source_file.empty()) s += fmt::format("# resolved from {}\n", c.source_file);
-  const auto num = [&](const char* k, double v, const char* comment) {
-    append_kv(s, k, format_double(v), comment);
-  };
-  const auto integer = [&](const char* k, long long v, const char* comment) {
-    append_kv(s, k, std::to_string(v), comment);
-  };
-  const auto str = [&](const char* k, std::string_view v, const char* comment) {
-    append_kv(s, k, quote(v), comment);
-  };
-  const auto boolean = [&](const char* k, bool v, const char* comment) {
-    append_kv(s, k, v ? "true" : "false", comment);
-  };
-
-  s += "\n[run]\n";
-  str("name", c.name, "output folder name; default: the case file's stem");
-  num("end_time_s", c.run.end_time_s, "s, simulated time");
-  num("output_interval_s", c.run.output_interval_s, "s, between frames, in (0, end_time_s]");
-  num("dt_safety", c.run.dt_safety, "1, stable step factor, in (0, 1]");
-  integer("threads", c.run.threads, "OpenMP threads, 0 = default");
-  integer("max_cycles", c.run.max_cycles, "0 = unlimited");
-  num("dt_min_fraction", c.run.dt_min_fraction, "1, abort when dt < this x initial dt, in (0, 1)");
-  str("end_rule", c.run.end_rule == EndRule::momentum ? "momentum" : "fixed",
-      "\"fixed\" (end_time_s) | \"momentum\" (coupled: 2.5-6 l/V0, docs/threshold.md)");
-
-  const auto& p = c.projectile;
-  s += "\n[projectile]\n";
-  num("length_m", p.length_m, "m, cylinder length");
-  num("diameter_m", p.diameter_m, "m, cylinder diameter");
-  num("density_kg_m3", p.density_kg_m3, "kg/m^3, initial = EOS reference density");
-  num("velocity_m_s", p.velocity_m_s, "m/s, speed along -z, in (0, 1000]");
-  str("material", p.material, "resources/materials/<name>.toml or a path");
-  append_kv(s, "aim_point_m", toml_array(p.aim_point_m.data(), 2), "m, x y offset of the axis");
-  num("standoff_m", p.standoff_m, "m, nose-to-target gap at t = 0, >= 0");
+  append_section(s, c, "run");
+  append_section(s, c, "projectile");
   s += '\n';
-  s += detail::null_material_toml(p.resolved, "projectile.resolved", false);
-
-  const auto& t = c.target;
-  s += "\n[target]\n";
-  str("kind", to_string(t.kind), "\"plate\" | \"rigid_plate\" | \"half_ring\"");
-  num("side_m", t.side_m, "m, plate side (plate, rigid_plate)");
-  integer("elements_per_side", t.elements_per_side, "plate quads per side, >= 1");
-  num("diameter_m", t.diameter_m, "m, half-ring diameter");
-  num("width_m", t.width_m, "m, half-ring axial width (not in the paper)");
-  integer("circumferential_elements", t.circumferential_elements, "half-ring quads around, >= 1");
-  integer("axial_elements", t.axial_elements, "half-ring quads along the axis, >= 1");
-  str("impact", to_string(t.impact), "\"center\" | \"side\" (half_ring only)");
-  num("side_angle_deg", t.side_angle_deg, "deg from the crown for a side impact, in (0, 90)");
-  num("thickness_m", t.thickness_m, "m, laminate thickness");
-  integer("layers", t.layers, "through-thickness layers, >= 1");
-  append_kv(s, "layer_angles_deg", toml_array(t.layer_angles_deg.data(), t.layer_angles_deg.size()),
-            "deg, one per layer, in [-180, 180]");
-  str("material", t.material, "resources/materials/<name>.toml or a path");
-  str("boundary", to_string(t.boundary), "\"fixed\" | \"springs\"");
-  s += "\n[target.springs]\n";
-  num("stiffness_N_m", t.springs.stiffness_N_m, "N/m per node, > 0");
-  num("yield_force_N", t.springs.yield_force_N, "N per node, > 0 (elastic-perfectly-plastic)");
-  str("directions", t.springs.directions, "\"inplane\" | \"xyz\"");
-  str("model", t.springs.model, "\"per_node\" | \"friction\" (clamp friction, see below)");
-  num("friction_coefficient", t.springs.friction_coefficient, "1, friction model: clamp mu, > 0");
-  num("clamp_line_load_N_m", t.springs.clamp_line_load_N_m,
-      "N/m, friction model: bolt preload per metre of edge, > 0");
-  integer("clamped_faces", t.springs.clamped_faces, "1 or 2, friction model: faces in contact");
-  num("slip_at_yield_m", t.springs.slip_at_yield_m, "m, friction model: stick slip, > 0");
+  s += detail::null_material_toml(c.projectile.resolved, "projectile.resolved", false);
+  append_section(s, c, "target");
+  append_section(s, c, "target.springs");
   s += '\n';
-  s += detail::fabric58_toml(t.resolved, "target.resolved");
-
-  const auto& e = c.euler;
-  s += "\n[euler]\n";
-  num("cell_size_m", e.cell_size_m, "m, cubic cell edge");
-  append_kv(s, "cells", fmt::format("[{}, {}, {}]", e.cells[0], e.cells[1], e.cells[2]),
-            "explicit counts x y z; [0, 0, 0] = sized from the margins");
-  num("lateral_margin_m", e.lateral_margin_m, "m, beyond the projectile radius");
-  num("front_margin_m", e.front_margin_m, "m, behind the projectile tail");
-  num("back_margin_m", e.back_margin_m, "m, below the target");
-  str("symmetry", to_string(e.symmetry), "\"none\" | \"half\" (x >= 0) | \"quarter\" (x, y >= 0)");
-
-  s += coupling_toml(c.coupling);
-
-  const auto& o = c.output;
-  s += "\n[output]\n";
-  str("directory", o.directory, "\"\" = runs/<name>");
-  boolean("frames", o.frames, "write results.pvd frames");
-  boolean("images", o.images, "render damage images at the end");
-  std::string fields = "[";
-  for (std::size_t i = 0; i < o.fields.size(); ++i) {
-    if (i) fields += ", ";
-    fields += quote(o.fields[i]);
-  }
-  fields += ']';
-  append_kv(s, "fields", fields, "frame fields; [] = all");
+  s += detail::fabric58_toml(c.target.resolved, "target.resolved");
+  for (const char* section : {"euler", "coupling", "output"}) append_section(s, c, section);
   return s;
 }
 

@@ -3,6 +3,7 @@
 // per frame; render rejects a bad --range or --deform-scale; line samples the chosen frame.
 #include "../render/synthetic_frames.hpp"
 #include "io/case_file.hpp"
+#include "io/case_keys.hpp"
 #include "io/field_line.hpp"
 #include "io/history_io.hpp"
 #include "io/results_writer.hpp"
@@ -87,6 +88,25 @@ TEST_F(CliTest, InfoDefaultsParsesBackToTheDefaultCase) {
   EXPECT_NE(r.out.find("# m/s"), std::string::npos);
 }
 
+TEST_F(CliTest, InfoKeysPrintsOneLinePerKeyWithUnitDefaultAndHelp) {
+  const Result r = run("info --keys");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(count_lines(r.out), 1 + static_cast<int>(si::io::case_keys().size())) << r.out;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::getline(lines, line); // the header
+  for (const si::io::CaseKey& k : si::io::case_keys()) {
+    ASSERT_TRUE(std::getline(lines, line));
+    EXPECT_EQ(line.rfind(k.dotted() + " ", 0), 0u) << line;
+    for (const std::string& part :
+         {std::string(si::io::type_name(k)), " " + std::string(k.unit) + " ",
+          "default " + si::io::default_text(k), si::io::accepted_text(k), std::string(k.help)})
+      EXPECT_NE(line.find(part), std::string::npos) << "'" << part << "' not in: " << line;
+  }
+  EXPECT_NE(r.out.find("default 117.0; accepted: 0 < velocity_m_s <= 1000"), std::string::npos)
+      << r.out;
+}
+
 TEST_F(CliTest, InfoOfACasePrintsTheResolvedCaseAndASummary) {
   const fs::path file = fs::path(SI_RESOURCE_DIR) / "cases" / "plate_154.toml";
   const Result r = run(fmt::format("info '{}'", file.string()));
@@ -134,6 +154,7 @@ TEST_F(CliTest, MissingCaseFileGivesExitCode2) {
 TEST_F(CliTest, InfoWithoutArgumentsGivesExitCode2) {
   EXPECT_EQ(run("info").rc, 2);
   EXPECT_EQ(run("info --defaults x.toml").rc, 2);
+  EXPECT_EQ(run("info --keys --defaults").rc, 2);
 }
 
 TEST_F(CliTest, MeshOfABadCaseExits2AndCreatesNothing) {
