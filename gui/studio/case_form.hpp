@@ -1,7 +1,8 @@
 #pragma once
-// The case panel: one input per field of si::Case, units in the labels, ranges on the spin boxes.
-// Every input has objectName = its TOML key ("projectile.velocity_m_s") so tests and the
-// TOML round trip address fields by name.
+// The case panel: one input per case key of the key table (io/case_keys.hpp: label, unit, range
+// and help come from there), plus the resolved material cards. Every input has objectName = its
+// TOML key ("projectile.velocity_m_s"; arrays: "projectile.aim_point_m.x") so tests and the TOML
+// round trip address fields by name.
 #include "core/case.hpp"
 
 #include <QWidget>
@@ -13,6 +14,10 @@ class QLineEdit;
 class QCheckBox;
 class QFormLayout;
 class QVBoxLayout;
+
+namespace si::io {
+struct CaseKey;
+}
 
 namespace si::studio {
 
@@ -42,10 +47,13 @@ private:
                        const QStringList& items);
   QLineEdit* add_text(QFormLayout* form, const QString& key, const QString& label);
   QCheckBox* add_check(QFormLayout* form, const QString& key, const QString& label);
+  /// The input(s) of one table key, labelled, ranged and with its help as tooltip.
+  void add_key(QFormLayout* form, const si::io::CaseKey& k);
+  void set_key(const si::io::CaseKey& k, const si::Case& c);
+  void get_key(const si::io::CaseKey& k, si::Case& c) const;
 
   // Resolved material cards (case_form_materials.cpp): editable, written inline by case_to_toml.
   void build_material_groups(QVBoxLayout* top);
-  void build_coupling_group(QVBoxLayout* top); ///< [coupling]: the penalty's four user values
   void set_materials(const si::Case& c);
   void get_materials(si::Case& c) const;
 

@@ -3,6 +3,7 @@
 #include "driver/coupled_run.hpp"
 #include "driver/run_case.hpp"
 #include "io/case_file.hpp"
+#include "io/case_keys.hpp"
 #include "io/history_io.hpp"
 #include "io/results_reader.hpp"
 #include "studio/case_form.hpp"
@@ -12,8 +13,13 @@
 #include "studio/run_controller.hpp"
 #include "studio/synthetic_run.hpp"
 
+#include <QComboBox>
 #include <QCoreApplication>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFormLayout>
+#include <QLabel>
+#include <QSpinBox>
 #include <QTest>
 #include <QThread>
 #include <gtest/gtest.h>
@@ -196,6 +202,60 @@ TEST(CaseForm, ShowsEveryFieldOfTheShippedCasesIncludingMaterialCards) {
   const si::Case back = load_case_file(file);
   EXPECT_DOUBLE_EQ(back.target.resolved.xt, 700e6);
   EXPECT_DOUBLE_EQ(back.projectile.resolved.eos.polynomial.c[0], -0.5e6);
+}
+
+// Every key of the table (io/case_keys.hpp) has its input, labelled, explained and ranged from the
+// table: a key added there shows up here without form code.
+TEST(CaseForm, BuildsOneInputPerTableKeyWithItsLabelHelpAndRange) {
+  CaseForm form;
+  int inputs = 0;
+  for (const si::io::CaseKey& k : si::io::case_keys()) {
+    const QString key = QString::fromStdString(k.dotted());
+    SCOPED_TRACE(k.dotted());
+    const bool array =
+        si::io::type_name(k).starts_with("[int") || si::io::type_name(k) == "[float, float]";
+    QWidget* w = form.field(array ? key + ".x" : key);
+    ASSERT_NE(w, nullptr);
+    ++inputs;
+    EXPECT_TRUE(w->toolTip().startsWith(key)) << w->toolTip().toStdString();
+    EXPECT_TRUE(w->toolTip().contains(QString::fromUtf8(k.help.data(), int(k.help.size()))));
+    EXPECT_TRUE(w->toolTip().contains(QString::fromStdString(si::io::accepted_text(k))));
+    // The row's label starts with the table's label (the form adds axis and display unit).
+    auto* layout = qobject_cast<QFormLayout*>(w->parentWidget()->layout());
+    ASSERT_NE(layout, nullptr);
+    const std::string_view name = k.label.substr(0, k.label.find(" ("));
+    if (auto* label = qobject_cast<QLabel*>(layout->labelForField(w))) {
+      EXPECT_TRUE(label->text().startsWith(QString::fromUtf8(name.data(), int(name.size()))))
+          << label->text().toStdString();
+    }
+    if (auto* combo = qobject_cast<QComboBox*>(w)) {
+      ASSERT_EQ(combo->count(), static_cast<int>(k.choices.size()));
+      for (const auto& ch : k.choices)
+        EXPECT_GE(combo->findText(QString::fromUtf8(ch.name.data(), int(ch.name.size()))), 0);
+    }
+    // A closed bound is the spin box's limit; an open one lies one display step inside.
+    const double scale = w->property("si_scale").isValid() ? w->property("si_scale").toDouble() : 1;
+    double lo = 0, hi = 0, step = 0;
+    if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) {
+      lo = d->minimum() / scale;
+      hi = d->maximum() / scale;
+      step = 1.001 * std::pow(10.0, -d->decimals()) / scale;
+    } else if (auto* n = qobject_cast<QSpinBox*>(w)) {
+      lo = n->minimum();
+      hi = n->maximum();
+    } else {
+      continue;
+    }
+    if (std::isfinite(k.range.lo)) {
+      EXPECT_TRUE(k.range.contains(lo)) << lo;
+      EXPECT_NEAR(lo, k.range.lo, k.range.lo_open ? step : 1e-12) << lo;
+    }
+    if (std::isfinite(k.range.hi)) {
+      EXPECT_TRUE(k.range.contains(hi)) << hi;
+      EXPECT_NEAR(hi, k.range.hi, k.range.hi_open ? step : 1e-12) << hi;
+    }
+  }
+  EXPECT_EQ(inputs, static_cast<int>(si::io::case_keys().size()));
 }
 
 TEST(CaseForm, RejectsABadFieldWithAMessageNamingIt) {

@@ -96,10 +96,12 @@ TEST(CaseKeys, DocsListEveryKeyWithTheTablesTypeUnitDefaultAndAcceptedValues) {
       EXPECT_EQ(si::io::value_text(k, c), si::io::value_text(k, defaults)) << def;
     }
     const std::string accepted = without_backticks(cells[3]);
-    for (const auto& choice : k.choices)
+    for (const auto& choice : k.choices) {
       EXPECT_NE(accepted.find(fmt::format("\"{}\"", choice.name)), std::string::npos) << accepted;
-    if (has_accepted_text(k))
+    }
+    if (has_accepted_text(k)) {
       EXPECT_NE(accepted.find(si::io::accepted_text(k)), std::string::npos) << accepted;
+    }
   }
   for (const auto& [key, cells] : docs)
     EXPECT_NE(si::io::find_case_key(key), nullptr) << "docs list " << key << ", the table does not";
