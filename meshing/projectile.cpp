@@ -57,6 +57,64 @@ Barycentric barycentric(const VolumeMesh& m, const std::array<int, 4>& t) {
   return r;
 }
 
+/// The sample lattice of a grid: s^3 samples per cell, centres at origin + (m + 1/2) d.
+struct Samples {
+  const GridSpec& grid;
+  std::array<double, 3> d{}; ///< sample spacing
+  std::array<long, 3> n{};   ///< samples per axis over the whole grid
+  /// Sample index range [first, last] whose centres lie in [a, b] along `axis`.
+  std::pair<long, long> range(int axis, double a, double b) const {
+    const double o = grid.origin[axis];
+    const long first = std::max(0L, static_cast<long>(std::ceil((a - o) / d[axis] - 0.5)));
+    const long last = std::min(n[axis] - 1, static_cast<long>(std::floor((b - o) / d[axis] - 0.5)));
+    return {first, last};
+  }
+};
+
+/// Clips the sample row (y, z) against lambda_i >= -eps of tet `t`: the x interval [xlo, xhi]
+/// inside, or false when the row misses the tet.
+bool row_interval(const Barycentric& t, double y, double z, double& xlo, double& xhi) {
+  const double eps = 1e-12;
+  xlo = -1e300;
+  xhi = 1e300;
+  for (int i = 0; i < 4; ++i) {
+    const double a = t.g[i][0];
+    const double b = t.g[i][1] * y + t.g[i][2] * z + t.c[i] + eps;
+    if (a > 0)
+      xlo = std::max(xlo, -b / a);
+    else if (a < 0)
+      xhi = std::min(xhi, -b / a);
+    else if (b < 0)
+      return false;
+  }
+  return !(xlo > xhi);
+}
+
+/// Marks the samples of layer [z_first, z_last] inside tet `t` in `mask` (x fastest, over the
+/// sample box `lo`..`lo` + (nx, ny) touched by the mesh).
+void mark_tet(const Barycentric& t, const Samples& g, long z_first, long z_last,
+              const std::array<long, 3>& lo, long nx, long ny, std::vector<std::uint8_t>& mask) {
+  auto [za, zb] = g.range(2, t.lo[2], t.hi[2]);
+  za = std::max(za, z_first);
+  zb = std::min(zb, z_last);
+  const auto [ya, yb] = g.range(1, t.lo[1], t.hi[1]);
+  const auto [xa, xb] = g.range(0, t.lo[0], t.hi[0]);
+  for (long mz = za; mz <= zb; ++mz) {
+    const double z = g.grid.origin[2] + (mz + 0.5) * g.d[2];
+    for (long my = ya; my <= yb; ++my) {
+      const double y = g.grid.origin[1] + (my + 0.5) * g.d[1];
+      double xlo = 0, xhi = 0;
+      if (!row_interval(t, y, z, xlo, xhi)) continue;
+      auto [mxa, mxb] = g.range(0, xlo, xhi);
+      mxa = std::max(mxa, xa);
+      mxb = std::min(mxb, xb);
+      if (mxa > mxb) continue;
+      const long base = ((mz - z_first) * ny + (my - lo[1])) * nx - lo[0];
+      std::fill(mask.begin() + (base + mxa), mask.begin() + (base + mxb + 1), std::uint8_t{1});
+    }
+  }
+}
+
 } // namespace
 
 VolumeMesh make_projectile(const ProjectileConfig& cfg, double mesh_size_m) {
@@ -109,8 +167,7 @@ std::vector<double> cell_volume_fractions(const VolumeMesh& mesh, const GridSpec
   if (frac.empty() || mesh.tets.empty()) return frac;
 
   const int s = samples_per_axis;
-  std::array<double, 3> d;               // sample spacing
-  std::array<long, 3> ns;                // samples per axis over the whole grid
+  Samples g{grid};
   std::array<long, 3> lo{0, 0, 0}, hi{}; // sample range touched by the mesh (inclusive)
   std::vector<Barycentric> tets(mesh.tets.size());
   for (std::size_t e = 0; e < tets.size(); ++e) tets[e] = barycentric(mesh, mesh.tets[e]);
@@ -120,18 +177,10 @@ std::vector<double> cell_volume_fractions(const VolumeMesh& mesh, const GridSpec
       mlo[a] = std::min(mlo[a], t.lo[a]);
       mhi[a] = std::max(mhi[a], t.hi[a]);
     }
-  // Sample index range [first, last] whose centres origin + (m + 1/2) d lie in [a, b].
-  const auto sample_range = [&](int axis, double a, double b) {
-    const double o = grid.origin[axis];
-    const long first = std::max(0L, static_cast<long>(std::ceil((a - o) / d[axis] - 0.5)));
-    const long last =
-        std::min(ns[axis] - 1, static_cast<long>(std::floor((b - o) / d[axis] - 0.5)));
-    return std::pair<long, long>{first, last};
-  };
   for (int a = 0; a < 3; ++a) {
-    d[a] = grid.spacing[a] / s;
-    ns[a] = static_cast<long>(grid.cells[a]) * s;
-    std::tie(lo[a], hi[a]) = sample_range(a, mlo[a], mhi[a]);
+    g.d[a] = grid.spacing[a] / s;
+    g.n[a] = static_cast<long>(grid.cells[a]) * s;
+    std::tie(lo[a], hi[a]) = g.range(a, mlo[a], mhi[a]);
     if (lo[a] > hi[a]) return frac; // mesh outside the grid
   }
 
@@ -141,12 +190,11 @@ std::vector<double> cell_volume_fractions(const VolumeMesh& mesh, const GridSpec
   const int k0 = static_cast<int>(lo[2] / s), k1 = static_cast<int>(hi[2] / s);
   std::vector<std::vector<int>> layer_tets(static_cast<std::size_t>(k1 - k0 + 1));
   for (std::size_t e = 0; e < tets.size(); ++e) {
-    const auto [a, b] = sample_range(2, tets[e].lo[2], tets[e].hi[2]);
+    const auto [a, b] = g.range(2, tets[e].lo[2], tets[e].hi[2]);
     if (a > b) continue;
     for (long k = a / s; k <= b / s; ++k) layer_tets[k - k0].push_back(static_cast<int>(e));
   }
   const long nx = hi[0] - lo[0] + 1, ny = hi[1] - lo[1] + 1;
-  const double eps = 1e-12;
   const double inv_samples = 1.0 / (static_cast<double>(s) * s * s);
 
 #pragma omp parallel
@@ -157,41 +205,7 @@ std::vector<double> cell_volume_fractions(const VolumeMesh& mesh, const GridSpec
       std::fill(mask.begin(), mask.end(), 0);
       const long z_first = std::max(lo[2], static_cast<long>(k) * s);
       const long z_last = std::min(hi[2], static_cast<long>(k) * s + s - 1);
-      for (int e : layer_tets[k - k0]) {
-        const auto& t = tets[e];
-        auto [za, zb] = sample_range(2, t.lo[2], t.hi[2]);
-        za = std::max(za, z_first);
-        zb = std::min(zb, z_last);
-        const auto [ya, yb] = sample_range(1, t.lo[1], t.hi[1]);
-        const auto [xa, xb] = sample_range(0, t.lo[0], t.hi[0]);
-        for (long mz = za; mz <= zb; ++mz) {
-          const double z = grid.origin[2] + (mz + 0.5) * d[2];
-          for (long my = ya; my <= yb; ++my) {
-            const double y = grid.origin[1] + (my + 0.5) * d[1];
-            // Clip the sample row (y, z) against lambda_i >= -eps: an x interval.
-            double xlo = -1e300, xhi = 1e300;
-            bool empty = false;
-            for (int i = 0; i < 4 && !empty; ++i) {
-              const double a = t.g[i][0];
-              const double b = t.g[i][1] * y + t.g[i][2] * z + t.c[i] + eps;
-              if (a > 0)
-                xlo = std::max(xlo, -b / a);
-              else if (a < 0)
-                xhi = std::min(xhi, -b / a);
-              else if (b < 0)
-                empty = true;
-            }
-            if (empty || xlo > xhi) continue;
-            auto [mxa, mxb] = sample_range(0, xlo, xhi);
-            mxa = std::max(mxa, xa);
-            mxb = std::min(mxb, xb);
-            if (mxa > mxb) continue;
-            const long base = ((mz - z_first) * ny + (my - lo[1])) * nx - lo[0];
-            std::fill(mask.begin() + (base + mxa), mask.begin() + (base + mxb + 1),
-                      std::uint8_t{1});
-          }
-        }
-      }
+      for (int e : layer_tets[k - k0]) mark_tet(tets[e], g, z_first, z_last, lo, nx, ny, mask);
       // Count the marked samples of each cell of this layer.
       for (long mz = z_first; mz <= z_last; ++mz)
         for (long my = lo[1]; my <= hi[1]; ++my) {

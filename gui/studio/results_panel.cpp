@@ -83,6 +83,66 @@ std::vector<Fringe> fringes_of(const si::Frame& frame) {
   return out;
 }
 
+namespace {
+
+QDoubleSpinBox* number_box(QWidget* parent, const char* name, double lo, double hi, int decimals) {
+  auto* b = new QDoubleSpinBox(parent);
+  b->setObjectName(name);
+  b->setRange(lo, hi);
+  b->setDecimals(decimals);
+  b->setKeyboardTracking(false); // redraw when the number is complete, not per keystroke
+  return b;
+}
+
+/// Fringe range (auto = the renderer's default: 0..1 for damage, else the frame's range) and
+/// deformation scale, as in LS-PrePost's fringe-range and deformation-scale dialogs.
+QHBoxLayout* post_row(QWidget* parent, QCheckBox*& range_auto, QDoubleSpinBox*& range_min,
+                      QDoubleSpinBox*& range_max, QDoubleSpinBox*& deform) {
+  auto* post = new QHBoxLayout();
+  range_auto = new QCheckBox(ResultsPanel::tr("Auto range"), parent);
+  range_auto->setObjectName("rangeAuto");
+  range_auto->setChecked(true);
+  range_min = number_box(parent, "rangeMin", -1e12, 1e12, 6);
+  range_max = number_box(parent, "rangeMax", -1e12, 1e12, 6);
+  range_max->setValue(1.0);
+  range_min->setEnabled(false);
+  range_max->setEnabled(false);
+  deform = number_box(parent, "deformScale", 0.0, 1000.0, 2);
+  deform->setValue(1.0);
+  deform->setSingleStep(1.0);
+  deform->setToolTip(ResultsPanel::tr("Shell drawn at X0 + scale x displacement (0: undeformed)"));
+  post->addWidget(range_auto);
+  post->addWidget(new QLabel(ResultsPanel::tr("min"), parent));
+  post->addWidget(range_min, 1);
+  post->addWidget(new QLabel(ResultsPanel::tr("max"), parent));
+  post->addWidget(range_max, 1);
+  post->addSpacing(12);
+  post->addWidget(new QLabel(ResultsPanel::tr("Deformation x"), parent));
+  post->addWidget(deform);
+  return post;
+}
+
+/// History of one element or node in the plot panel (the fringe's field).
+QHBoxLayout* history_row(QWidget* parent, QComboBox*& kind, QSpinBox*& id, QPushButton*& plot) {
+  auto* hist = new QHBoxLayout();
+  kind = new QComboBox(parent);
+  kind->setObjectName("historyKind");
+  kind->addItems({ResultsPanel::tr("Element"), ResultsPanel::tr("Node")});
+  id = new QSpinBox(parent);
+  id->setObjectName("historyId");
+  id->setRange(0, 0);
+  plot = new QPushButton(ResultsPanel::tr("Plot history of fringe"), parent);
+  plot->setObjectName("historyPlot");
+  hist->addWidget(new QLabel(ResultsPanel::tr("History:"), parent));
+  hist->addWidget(kind);
+  hist->addWidget(id);
+  hist->addWidget(plot);
+  hist->addStretch(1);
+  return hist;
+}
+
+} // namespace
+
 ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("resultsPanel");
   auto* top = new QVBoxLayout(this);
@@ -124,55 +184,8 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   opts->addWidget(eroded_);
   top->addLayout(opts);
 
-  // Fringe range (auto = the renderer's default: 0..1 for damage, else the frame's range) and
-  // deformation scale, as in LS-PrePost's fringe-range and deformation-scale dialogs.
-  auto* post = new QHBoxLayout();
-  range_auto_ = new QCheckBox(tr("Auto range"), this);
-  range_auto_->setObjectName("rangeAuto");
-  range_auto_->setChecked(true);
-  auto number_box = [this](const char* name, double lo, double hi, int decimals) {
-    auto* b = new QDoubleSpinBox(this);
-    b->setObjectName(name);
-    b->setRange(lo, hi);
-    b->setDecimals(decimals);
-    b->setKeyboardTracking(false); // redraw when the number is complete, not per keystroke
-    return b;
-  };
-  range_min_ = number_box("rangeMin", -1e12, 1e12, 6);
-  range_max_ = number_box("rangeMax", -1e12, 1e12, 6);
-  range_max_->setValue(1.0);
-  range_min_->setEnabled(false);
-  range_max_->setEnabled(false);
-  deform_ = number_box("deformScale", 0.0, 1000.0, 2);
-  deform_->setValue(1.0);
-  deform_->setSingleStep(1.0);
-  deform_->setToolTip(tr("Shell drawn at X0 + scale x displacement (0: undeformed)"));
-  post->addWidget(range_auto_);
-  post->addWidget(new QLabel(tr("min"), this));
-  post->addWidget(range_min_, 1);
-  post->addWidget(new QLabel(tr("max"), this));
-  post->addWidget(range_max_, 1);
-  post->addSpacing(12);
-  post->addWidget(new QLabel(tr("Deformation x"), this));
-  post->addWidget(deform_);
-  top->addLayout(post);
-
-  // History of one element or node in the plot panel (the fringe's field).
-  auto* hist = new QHBoxLayout();
-  history_kind_ = new QComboBox(this);
-  history_kind_->setObjectName("historyKind");
-  history_kind_->addItems({tr("Element"), tr("Node")});
-  history_id_ = new QSpinBox(this);
-  history_id_->setObjectName("historyId");
-  history_id_->setRange(0, 0);
-  history_plot_ = new QPushButton(tr("Plot history of fringe"), this);
-  history_plot_->setObjectName("historyPlot");
-  hist->addWidget(new QLabel(tr("History:"), this));
-  hist->addWidget(history_kind_);
-  hist->addWidget(history_id_);
-  hist->addWidget(history_plot_);
-  hist->addStretch(1);
-  top->addLayout(hist);
+  top->addLayout(post_row(this, range_auto_, range_min_, range_max_, deform_));
+  top->addLayout(history_row(this, history_kind_, history_id_, history_plot_));
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->setObjectName("viewSplitter");
