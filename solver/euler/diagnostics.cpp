@@ -6,7 +6,7 @@ namespace si::euler {
 
 double EulerSolver::total_mass(int m) const {
   double s = 0;
-  for (std::size_t c = 0; c < nc_; ++c) s += mass_[m][c];
+  for (std::size_t c = 0; c < nc_; ++c) s += st_.mass(m)[c];
   return s;
 }
 
@@ -16,8 +16,10 @@ double EulerSolver::kinetic_energy() const {
     for (int j = lo_[1]; j <= hi_[1]; ++j)
       for (int i = lo_[0]; i <= hi_[0]; ++i) {
         const std::size_t nd = node_index(i, j, k);
-        s += 0.5 * nmass_[nd] *
-             (u_[0][nd] * u_[0][nd] + u_[1][nd] * u_[1][nd] + u_[2][nd] * u_[2][nd]);
+        s +=
+            0.5 * st_.node_mass()[nd] *
+            (st_.velocity(0)[nd] * st_.velocity(0)[nd] + st_.velocity(1)[nd] * st_.velocity(1)[nd] +
+             st_.velocity(2)[nd] * st_.velocity(2)[nd]);
       }
   return s;
 }
@@ -28,7 +30,7 @@ double EulerSolver::internal_energy() const {
     for (int j = lo_[1]; j < hi_[1]; ++j)
       for (int i = lo_[0]; i < hi_[0]; ++i) {
         const std::size_t c = grid_.index(i, j, k);
-        for (int m : massive_) s += ener_[m][c];
+        for (int m : massive_) s += st_.energy(m)[c];
       }
   return s;
 }
@@ -39,7 +41,7 @@ std::array<double, 3> EulerSolver::momentum() const {
     for (int j = lo_[1]; j <= hi_[1]; ++j)
       for (int i = lo_[0]; i <= hi_[0]; ++i) {
         const std::size_t nd = node_index(i, j, k);
-        for (int d = 0; d < 3; ++d) s[d] += nmass_[nd] * u_[d][nd];
+        for (int d = 0; d < 3; ++d) s[d] += st_.node_mass()[nd] * st_.velocity(d)[nd];
       }
   return s;
 }

@@ -7,6 +7,7 @@
 // number of OpenMP threads.
 #include "core/grid.hpp"
 #include "euler/eos.hpp"
+#include "euler/euler_state.hpp"
 
 #include <array>
 #include <cstddef>
@@ -62,6 +63,19 @@ struct Totals {
   double debris_energy_J = 0;
 };
 
+/// What EulerSolver::save_state captures: the state block (EulerState) and every scalar a step
+/// reads or advances (time, cycle counter, which sets the sweep order, step history and estimate,
+/// active box, totals). restore_state() of it makes the next steps bitwise those after the save.
+struct EulerSnapshot {
+  std::vector<double> fields; ///< EulerState::block()
+  double time = 0, dt_next = 0, dt_last = 0, dt_initial = 0, hg_power = 0;
+  long long cycle = 0;
+  std::size_t dt_cell = 0;
+  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  Totals totals;
+  bool initialised = false, parallel = true;
+};
+
 class EulerSolver {
 public:
   EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materials, std::array<FaceBc, 6> bc,
@@ -90,6 +104,14 @@ public:
   void step(double dt_limit, const std::function<void(Phase)>& after);
   /// Step estimate from the current state (what the next step() will use).
   double next_dt() const { return dt_next_; }
+  /// Copies the state into `out` (its storage is reused from one save to the next). For a retry:
+  /// save before step(), and when it throws (SolverError) or leaves a NaN, restore_state() and
+  /// step again with a smaller dt_limit.
+  void save_state(EulerSnapshot& out) const;
+  /// Puts back a state saved by save_state() of this solver (or one of the same grid and
+  /// materials), also after a step that threw half-way. Throws std::invalid_argument when the
+  /// snapshot does not fit.
+  void restore_state(const EulerSnapshot& in);
 
   // ---- phases (public for tests) --------------------------------------------------------------
   void cell_pass();
@@ -113,13 +135,15 @@ public:
   }
   double cell_volume() const { return v0_; }
 
-  std::span<const double> volume(int m) const { return vol_[m]; }
-  std::span<const double> mass(int m) const { return mass_[m]; }
-  std::span<const double> energy(int m) const { return ener_[m]; }
-  std::span<const double> pressure() const { return p_; } ///< cell mean pressure (sum alpha p)
-  std::span<const double> viscosity() const { return q_; }
-  std::span<const double> velocity(int d) const { return u_[d]; }
-  std::span<const double> node_mass() const { return nmass_; }
+  std::span<const double> volume(int m) const { return st_.volume(m); }
+  std::span<const double> mass(int m) const { return st_.mass(m); }
+  std::span<const double> energy(int m) const { return st_.energy(m); }
+  /// Cell mean pressure (sum alpha p).
+  std::span<const double> pressure() const { return st_.pressure(); }
+  std::span<const double> viscosity() const { return st_.viscosity(); }
+  std::span<const double> velocity(int d) const { return st_.velocity(d); }
+  std::span<const double> node_mass() const { return st_.node_mass(); }
+  const EulerState& state() const { return st_; }
 
   double total_mass(int m) const;
   double kinetic_energy() const;
@@ -141,12 +165,25 @@ private:
   void update_box_within();
   void scan_box(std::array<int, 3> from, std::array<int, 3> to);
   void update_parallel();
+  // boundary.cpp: the domain faces
+  /// fn(node) for the nodes of domain face f with tangential indices in [lo, hi].
+  template <class Fn>
+  void for_each_face_node(int f, const std::array<int, 3>& lo, const std::array<int, 3>& hi,
+                          Fn&& fn) const;
   void apply_velocity_bc(bool tally);
-  void sweep(int d);
-  void nodal_forces(const std::vector<double>& pcell, bool gather_hourglass);
+  void stop_at_walls();
+  void add_wall_impulse(double dt);
+  void tally_outflow_materials(int d, const std::array<std::size_t, 3>& face_stride);
+  void tally_outflow_momentum(int d, const std::array<std::size_t, 3>& psi_stride);
+  // lagrange.cpp
+  void nodal_forces(std::span<const double> pcell, bool gather_hourglass);
   void kick(double dt);
   void face_fluxes(bool average, double dt);
   void half_step_pressure();
+  double volume_change(int i, int j, int k, std::size_t c) const;
+  void share_volume_change(std::size_t c, double rest, double work);
+  // remap.cpp
+  void sweep(int d);
   void deposit_remap_ke();
   void relax_mixed_cells();
   /// The per-plane partial-sum buffer, zeroed: with `width` values per plane, each plane's thread
@@ -166,17 +203,11 @@ private:
   std::array<std::size_t, 3> nf_{0, 0, 0};
   double v0_ = 0, h_ = 0;
 
-  // cell state, per material
-  std::vector<std::vector<double>> vol_, mass_, ener_;
-  // cell derived
-  std::vector<std::vector<double>> pm_; ///< per material pressure (cell pass)
-  std::vector<double> p_, ph_, q_, rho_c_, c_c_;
-  std::vector<double> hg_; ///< 24 per cell: hourglass corner forces (8 corners x 3)
-  // nodal state
-  std::array<std::vector<double>, 3> u_, unew_, f_, fhg_; ///< fhg_: nodal hourglass force
-  std::vector<double> nmass_, dke_;
-  // face work arrays
-  std::array<std::vector<double>, 3> dvf_;        ///< Lagrangian face volume fluxes per direction
+  EulerState st_; ///< fields, cell-pass results, nodal velocities and masses, face fluxes
+  // Work arrays: each phase writes them (over the box) before it reads them.
+  std::vector<double> ph_;                            ///< half-step pressure
+  std::array<std::vector<double>, 3> unew_, f_, fhg_; ///< fhg_: nodal hourglass force
+  std::vector<double> dke_;
   std::vector<std::vector<double>> fv_, fm_, fe_; ///< per material, current sweep
   std::vector<double> fmass_;                     ///< total mass flux, current sweep
   std::array<std::vector<double>, 5> psi_;        ///< node-CV faces: mass, 3 momentum, KE fluxes

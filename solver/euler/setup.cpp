@@ -1,11 +1,75 @@
-// Analytic initial volume fractions (sphere, cylinder) by sub-sampling each cell: the set-ups of
-// tests and of the rigid-plate driver without a Gmsh mesh.
+// Set-up: materials, void and velocities of the cells and nodes, initialise(); and analytic
+// initial volume fractions (sphere, cylinder) by sub-sampling each cell, the set-ups of tests and
+// of the rigid-plate driver without a Gmsh mesh.
 #include "euler/euler_solver.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace si::euler {
 
+// ------------------------------------------------------------------------------------ set-up
+void EulerSolver::set_material(std::size_t c, int m, double fraction, double rho, double e) {
+  st_.volume(m)[c] = fraction * v0_;
+  st_.mass(m)[c] = mat_[m].kind == MaterialKind::empty ? 0.0 : fraction * v0_ * rho;
+  st_.energy(m)[c] = st_.mass(m)[c] * e;
+}
+
+void EulerSolver::fill_void() {
+  for (std::size_t c = 0; c < nc_; ++c) {
+    double v = 0;
+    for (int m = 0; m < nm_; ++m)
+      if (m != filler_) v += st_.volume(m)[c];
+    if (v > v0_) {
+      // Over-full cell (overlapping set-up): scale down the others so volumes close.
+      for (int m = 0; m < nm_; ++m)
+        if (m != filler_) {
+          const double s = v0_ / v;
+          st_.volume(m)[c] *= s;
+        }
+      v = v0_;
+    }
+    const double rest = v0_ - v;
+    if (mat_[filler_].kind == MaterialKind::empty) {
+      st_.volume(filler_)[c] = rest;
+    } else if (st_.volume(filler_)[c] <= 0 && rest > 0) {
+      throw std::invalid_argument("fill_void: no void material and an unfilled cell");
+    }
+  }
+}
+
+void EulerSolver::set_node_velocity(std::size_t n, double ux, double uy, double uz) {
+  st_.velocity(0)[n] = ux, st_.velocity(1)[n] = uy, st_.velocity(2)[n] = uz;
+}
+
+void EulerSolver::set_velocity_where_mass(double ux, double uy, double uz) {
+  compute_nodal_mass();
+  for (std::size_t n = 0; n < nn_; ++n)
+    if (st_.node_mass()[n] > tiny_mass_) set_node_velocity(n, ux, uy, uz);
+}
+
+void EulerSolver::initialise() {
+  compute_nodal_mass();
+  update_box();
+  const std::array<double, 3> before = momentum();
+  for (std::size_t n = 0; n < nn_; ++n)
+    if (!(st_.node_mass()[n] > tiny_mass_))
+      st_.velocity(0)[n] = st_.velocity(1)[n] = st_.velocity(2)[n] = 0.0;
+  apply_velocity_bc(false);
+  const std::array<double, 3> after = momentum();
+  totals_ = Totals{};
+  totals_.outflow_mass_kg.assign(nm_, 0.0);
+  totals_.debris_mass_kg.assign(nm_, 0.0);
+  for (int d = 0; d < 3; ++d) {
+    totals_.initial_momentum_N_s[d] = before[d];
+    totals_.discarded_momentum_N_s[d] = before[d] - after[d];
+  }
+  cell_pass();
+  dt_initial_ = dt_next_;
+  initialised_ = true;
+}
+
+// ------------------------------------------------------------------- analytic initialisers
 namespace {
 template <class Inside>
 std::vector<double> fractions(const GridSpec& g, int samples, Inside inside) {

@@ -1,6 +1,7 @@
 #include "support_euler.hpp"
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace si::euler::test {
@@ -99,6 +100,27 @@ EulerSolver make_shock_tube(int n, Primitive left, Primitive right, double x0, d
     s.set_material(g.index(i, 0, 0), 0, 1.0, w.rho, w.p / ((gamma - 1.0) * w.rho));
   }
   s.fill_void();
+  s.initialise();
+  return s;
+}
+
+EulerSolver random_sphere_box(unsigned seed, SolverOptions opt) {
+  si::GridSpec g;
+  g.cells = {16, 16, 18};
+  g.spacing = {0.004, 0.004, 0.004};
+  std::array<FaceBc, 6> bc{FaceBc::wall,    FaceBc::outflow, FaceBc::wall,
+                           FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
+  EulerSolver s(g, {hugoniot_material("gelatin", 950, 1483, 2.0), void_material()}, bc, opt);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0, 1);
+  const auto f = sphere_fractions(g, {0.03, 0.03, 0.04}, 0.025, 3);
+  for (std::size_t c = 0; c < g.num_cells(); ++c)
+    if (f[c] > 0) s.set_material(c, 0, f[c], 950 * (1 + 0.02 * u01(rng)), 0.0);
+  s.fill_void();
+  s.initialise();
+  for (std::size_t n = 0; n < s.num_nodes(); ++n)
+    if (s.node_mass()[n] > 0)
+      s.set_node_velocity(n, 40 * (u01(rng) - 0.5), 40 * (u01(rng) - 0.5), -80 + 20 * u01(rng));
   s.initialise();
   return s;
 }

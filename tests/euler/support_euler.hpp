@@ -28,6 +28,10 @@ private:
 EulerSolver make_shock_tube(int n, Primitive left, Primitive right, double x0, double gamma,
                             SolverOptions opt = {});
 
+/// A gelatin sphere (density +-2 % at random) in a 16 x 16 x 18 box, walls at x-, y-, z-,
+/// outflow elsewhere, random nodal velocities downwards (about -70 m/s).
+EulerSolver random_sphere_box(unsigned seed, SolverOptions opt = {});
+
 /// Runs to `t_end` exactly (last step clipped).
 void run_to(EulerSolver& s, double t_end);
 

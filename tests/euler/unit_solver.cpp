@@ -2,6 +2,7 @@
 // random mixed state, rigid translation keeps its momentum and energy, the breakdown message.
 #include "core/error.hpp"
 #include "euler/euler_solver.hpp"
+#include "support_euler.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -9,32 +10,13 @@
 #include <random>
 
 using namespace si::euler;
+using si::euler::test::random_sphere_box;
 
 namespace {
 MaterialModel gel() {
   return hugoniot_material("gelatin", 950, 1483, 2.0);
 }
 
-EulerSolver random_box(unsigned seed, SolverOptions opt = {}) {
-  si::GridSpec g;
-  g.cells = {16, 16, 18};
-  g.spacing = {0.004, 0.004, 0.004};
-  std::array<FaceBc, 6> bc{FaceBc::wall,    FaceBc::outflow, FaceBc::wall,
-                           FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
-  EulerSolver s(g, {gel(), void_material()}, bc, opt);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u01(0, 1);
-  const auto f = sphere_fractions(g, {0.03, 0.03, 0.04}, 0.025, 3);
-  for (std::size_t c = 0; c < g.num_cells(); ++c)
-    if (f[c] > 0) s.set_material(c, 0, f[c], 950 * (1 + 0.02 * u01(rng)), 0.0);
-  s.fill_void();
-  s.initialise();
-  for (std::size_t n = 0; n < s.num_nodes(); ++n)
-    if (s.node_mass()[n] > 0)
-      s.set_node_velocity(n, 40 * (u01(rng) - 0.5), 40 * (u01(rng) - 0.5), -80 + 20 * u01(rng));
-  s.initialise();
-  return s;
-}
 } // namespace
 
 TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
@@ -44,7 +26,7 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
     omp_set_num_threads(t + 1);
     SolverOptions opt;
     opt.parallel_min_cells = 1; // this small box must still run on both threads
-    EulerSolver s = random_box(7, opt);
+    EulerSolver s = random_sphere_box(7, opt);
     for (int it = 0; it < 30; ++it) s.step();
     r[t].assign(s.mass(0).begin(), s.mass(0).end());
     r[t].insert(r[t].end(), s.energy(0).begin(), s.energy(0).end());
@@ -74,7 +56,7 @@ struct CycleCheck {
 };
 
 CycleCheck one_cycle(bool skip_remap) {
-  EulerSolver s = random_box(11);
+  EulerSolver s = random_sphere_box(11);
   const si::GridSpec& g = s.grid();
   auto com_z = [&] {
     double m = 0, mz = 0;
