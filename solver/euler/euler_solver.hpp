@@ -3,8 +3,10 @@
 // One cycle: cell_pass (EOS, viscosity, step) -> lagrange_step (forces, velocities, face volume
 // fluxes, volume/energy change) -> remap (three directionally split sweeps back to the fixed
 // grid) -> refresh (volume closure, mixed-cell relaxation, nodal mass, active box).
-// State is structs of arrays; every kernel gathers (no scatter), so results do not depend on the
-// number of OpenMP threads.
+// The phases live in cell_pass.cpp, lagrange.cpp, remap.cpp, boundary.cpp (domain faces) and
+// refresh.cpp. State is structs of arrays, the evolving part in one block (EulerState), so
+// save_state / restore_state can redo a step; every kernel gathers (no scatter), so results do
+// not depend on the number of OpenMP threads.
 #include "core/grid.hpp"
 #include "euler/eos.hpp"
 #include "euler/euler_state.hpp"
@@ -66,6 +68,9 @@ struct Totals {
 /// What EulerSolver::save_state captures: the state block (EulerState) and every scalar a step
 /// reads or advances (time, cycle counter, which sets the sweep order, step history and estimate,
 /// active box, totals). restore_state() of it makes the next steps bitwise those after the save.
+/// Not in it: the set-up (grid, materials, options, boundary kinds), which a restore keeps, and
+/// the per-phase work arrays, which every phase writes before it reads them. A coupled driver
+/// must save the coupling's own state (pending increments, impulses) beside it.
 struct EulerSnapshot {
   std::vector<double> fields; ///< EulerState::block()
   double time = 0, dt_next = 0, dt_last = 0, dt_initial = 0, hg_power = 0;
@@ -95,7 +100,8 @@ public:
 
   // ---- time loop ----------------------------------------------------------------------------
   /// One full cycle. Throws SolverError (cell, material, time, cause) on breakdown.
-  /// `dt_limit` clips the step (to land on an output or end time).
+  /// `dt_limit` clips the step (to land on an output or end time, or to retry with half a step
+  /// after restore_state); the collapse test looks at next_dt(), not at the clipped step.
   void step(double dt_limit = std::numeric_limits<double>::infinity());
   /// The cycle's phases, for an observer called after each (tests check each phase's balance on
   /// the real cycle, sweep order alternation included).

@@ -109,6 +109,8 @@ void EulerSolver::relax_mixed_cells() {
 }
 
 void EulerSolver::refresh() {
+  const auto ux = st_.velocity(0), uy = st_.velocity(1), uz = st_.velocity(2);
+  const auto nmass = st_.node_mass();
   // 1. Debris: a material whose mass is round-off (|m| <= 1e-13 of a full cell's, left when a
   //    cell drained through both faces of a sweep) but which still holds volume, energy or a
   //    sign-flipped mass would get an arbitrary density; it is removed and its mass, energy and
@@ -133,12 +135,8 @@ void EulerSolver::refresh() {
           for (int a = 0; a < 8; ++a) {
             const std::size_t nd = node_index(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
             const double w = 0.125 * mm;
-            sum[nm_] += w * st_.velocity(0)[nd], sum[nm_ + 1] += w * st_.velocity(1)[nd],
-                sum[nm_ + 2] += w * st_.velocity(2)[nd];
-            sum[nm_ + 3] += 0.5 * w *
-                            (st_.velocity(0)[nd] * st_.velocity(0)[nd] +
-                             st_.velocity(1)[nd] * st_.velocity(1)[nd] +
-                             st_.velocity(2)[nd] * st_.velocity(2)[nd]);
+            sum[nm_] += w * ux[nd], sum[nm_ + 1] += w * uy[nd], sum[nm_ + 2] += w * uz[nd];
+            sum[nm_ + 3] += 0.5 * w * (ux[nd] * ux[nd] + uy[nd] * uy[nd] + uz[nd] * uz[nd]);
           }
           if (has_void) st_.volume(filler_)[c] += std::max(st_.volume(m)[c], 0.0);
           st_.mass(m)[c] = st_.energy(m)[c] = st_.volume(m)[c] = 0.0;
@@ -174,9 +172,8 @@ void EulerSolver::refresh() {
               for (int m : massive_) s += st_.mass(m)[c];
             }
         const std::size_t nd = node_index(i, j, k);
-        st_.node_mass()[nd] = 0.125 * s;
-        if (!(st_.node_mass()[nd] > tiny_mass_))
-          st_.velocity(0)[nd] = st_.velocity(1)[nd] = st_.velocity(2)[nd] = 0.0;
+        nmass[nd] = 0.125 * s;
+        if (!(nmass[nd] > tiny_mass_)) ux[nd] = uy[nd] = uz[nd] = 0.0;
       }
   update_box_within();
 }

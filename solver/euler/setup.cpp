@@ -49,12 +49,12 @@ void EulerSolver::set_velocity_where_mass(double ux, double uy, double uz) {
 }
 
 void EulerSolver::initialise() {
+  const auto ux = st_.velocity(0), uy = st_.velocity(1), uz = st_.velocity(2);
   compute_nodal_mass();
   update_box();
   const std::array<double, 3> before = momentum();
   for (std::size_t n = 0; n < nn_; ++n)
-    if (!(st_.node_mass()[n] > tiny_mass_))
-      st_.velocity(0)[n] = st_.velocity(1)[n] = st_.velocity(2)[n] = 0.0;
+    if (!(st_.node_mass()[n] > tiny_mass_)) ux[n] = uy[n] = uz[n] = 0.0;
   apply_velocity_bc(false);
   const std::array<double, 3> after = momentum();
   totals_ = Totals{};

@@ -53,62 +53,63 @@ std::size_t massive_node(const EulerSolver& s) {
   return nd;
 }
 
+// A solver run `before` steps and saved; then `after` steps recorded (`first`) and restored to
+// the save again.
+struct Saved {
+  EulerSolver s;
+  EulerSnapshot snap;
+  std::vector<double> at_save, first;
+};
+
+Saved save_and_run(unsigned seed, int before, int after) {
+  Saved r{random_sphere_box(seed), {}, {}, {}};
+  steps(r.s, before);
+  r.s.save_state(r.snap);
+  r.at_save = record(r.s);
+  steps(r.s, after);
+  r.first = record(r.s);
+  r.s.restore_state(r.snap);
+  return r;
+}
+
 } // namespace
 
 TEST(State, RestoreRedoesStepsBitwise) {
-  EulerSolver s = random_sphere_box(3);
-  steps(s, 5); // odd: the sweep order after the save is the reversed one
-  EulerSnapshot snap;
-  s.save_state(snap);
-  const std::vector<double> at_save = record(s);
-  steps(s, 7);
-  const std::vector<double> first = record(s);
-  ASSERT_FALSE(same_bits(first, at_save));
-  s.restore_state(snap);
-  EXPECT_TRUE(same_bits(record(s), at_save));
-  steps(s, 7);
-  EXPECT_TRUE(same_bits(record(s), first));
+  // Odd: the sweep order after the save is the reversed one.
+  Saved r = save_and_run(3, 5, 7);
+  ASSERT_FALSE(same_bits(r.first, r.at_save));
+  EXPECT_TRUE(same_bits(record(r.s), r.at_save));
+  steps(r.s, 7);
+  EXPECT_TRUE(same_bits(record(r.s), r.first));
   // And once more from the same snapshot (restore does not consume it).
-  s.restore_state(snap);
-  steps(s, 7);
-  EXPECT_TRUE(same_bits(record(s), first));
+  r.s.restore_state(r.snap);
+  steps(r.s, 7);
+  EXPECT_TRUE(same_bits(record(r.s), r.first));
 }
 
 TEST(State, RestoreAfterExceptionMidStep) {
-  EulerSolver s = random_sphere_box(5);
-  steps(s, 4);
-  EulerSnapshot snap;
-  s.save_state(snap);
-  steps(s, 3);
-  const std::vector<double> first = record(s);
-  s.restore_state(snap);
-  // A step that dies after its remap: cells, nodes and totals are half-way updated.
+  Saved r = save_and_run(5, 4, 3);
+  // Steps that die after a phase: cells, nodes and totals are half-way updated.
   for (auto phase :
        {EulerSolver::Phase::lagrange, EulerSolver::Phase::remap, EulerSolver::Phase::refresh}) {
-    EXPECT_THROW(s.step(std::numeric_limits<double>::infinity(),
-                        [phase](EulerSolver::Phase p) {
-                          if (p == phase) throw si::SolverError("planted failure");
-                        }),
+    EXPECT_THROW(r.s.step(std::numeric_limits<double>::infinity(),
+                          [phase](EulerSolver::Phase p) {
+                            if (p == phase) throw si::SolverError("planted failure");
+                          }),
                  si::SolverError);
-    s.restore_state(snap);
+    r.s.restore_state(r.snap);
   }
-  steps(s, 3);
-  EXPECT_TRUE(same_bits(record(s), first));
+  steps(r.s, 3);
+  EXPECT_TRUE(same_bits(record(r.s), r.first));
 }
 
 TEST(State, RestoreAfterBreakdownOnPlantedNaN) {
-  EulerSolver s = random_sphere_box(9);
-  steps(s, 2);
-  EulerSnapshot snap;
-  s.save_state(snap);
-  steps(s, 4);
-  const std::vector<double> first = record(s);
-  s.restore_state(snap);
-  s.set_node_velocity(massive_node(s), std::nan(""), 0.0, 0.0);
-  EXPECT_THROW(s.step(), si::SolverError);
-  s.restore_state(snap);
-  steps(s, 4);
-  EXPECT_TRUE(same_bits(record(s), first));
+  Saved r = save_and_run(9, 2, 4);
+  r.s.set_node_velocity(massive_node(r.s), std::nan(""), 0.0, 0.0);
+  EXPECT_THROW(r.s.step(), si::SolverError);
+  r.s.restore_state(r.snap);
+  steps(r.s, 4);
+  EXPECT_TRUE(same_bits(record(r.s), r.first));
 }
 
 TEST(State, RetryWithHalfTheStep) {
