@@ -1,7 +1,8 @@
 // Euler solver throughput (docs/performance-euler.md): a 10^6-cell grid (100^3, 2 mm cells)
 // with a gelatin cylinder filling 12 % of it, moving at 117 m/s onto the rigid wall at z = 0.
 // Reports cell-cycles per second (all grid cells, and cells of the active box), per core, and
-// bytes per cell. Run: si_bench --benchmark_filter=Euler
+// bytes per cell; and the cost of save_state + restore_state. Run: si_bench
+// --benchmark_filter=Euler
 #include "euler/euler_solver.hpp"
 
 #include <benchmark/benchmark.h>
@@ -62,3 +63,23 @@ BENCHMARK(BM_EulerCycle)
     ->Iterations(8)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Cost of the retry guard of the time loop: save_state before a step (one copy of the state
+// block and the scalars into a reused snapshot), and restore_state after a failed one.
+static void BM_EulerSaveRestore(benchmark::State& state) {
+  omp_set_num_threads(1);
+  std::unique_ptr<EulerSolver> s = make_case(100);
+  s->step();
+  EulerSnapshot snap;
+  s->save_state(snap); // sizes the snapshot once
+  for (auto _ : state) {
+    s->save_state(snap);
+    s->restore_state(snap);
+  }
+  state.counters["snapshot_bytes_per_cell"] =
+      static_cast<double>(snap.fields.size() * sizeof(double)) /
+      static_cast<double>(s->grid().num_cells());
+  state.counters["state_bytes_per_s"] = benchmark::Counter(
+      2.0 * snap.fields.size() * sizeof(double) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EulerSaveRestore)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
