@@ -1,8 +1,8 @@
 // Euler solver throughput (docs/performance-euler.md): a 10^6-cell grid (100^3, 2 mm cells)
 // with a gelatin cylinder filling 12 % of it, moving at 117 m/s onto the rigid wall at z = 0.
 // Reports cell-cycles per second (all grid cells, and cells of the active box), per core, and
-// bytes per cell; and the cost of save_state + restore_state. Run: si_bench
-// --benchmark_filter=Euler
+// bytes per cell; and the cost of save_state + restore_state.
+// Run: si_bench --benchmark_filter=Euler
 #include "euler/euler_solver.hpp"
 
 #include <benchmark/benchmark.h>
