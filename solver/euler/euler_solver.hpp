@@ -149,6 +149,7 @@ public:
   std::span<const double> viscosity() const { return st_.viscosity(); }
   std::span<const double> velocity(int d) const { return st_.velocity(d); }
   std::span<const double> node_mass() const { return st_.node_mass(); }
+  /// The evolving fields in one block (what save_state copies), for tests and checks.
   const EulerState& state() const { return st_; }
 
   double total_mass(int m) const;
