@@ -42,11 +42,11 @@ void BM_ShellPlate10k(benchmark::State& state) {
       benchmark::Counter(state.iterations() * ne / threads, benchmark::Counter::kIsRate);
   state.counters["bytes_per_element"] = static_cast<double>(s->memory_bytes()) / ne;
   double damaged = 0;
-  for (std::size_t p = 0; p < s->fabric_state_.wa.size(); ++p)
-    damaged +=
-        std::max({s->fabric_state_.wa[p], s->fabric_state_.wb[p], s->fabric_state_.ws[p]}) > 0.01;
+  for (std::size_t p = 0; p < s->state().fabric().wa.size(); ++p)
+    damaged += std::max({s->state().fabric().wa[p], s->state().fabric().wb[p],
+                         s->state().fabric().ws[p]}) > 0.01;
   state.counters["damaged_point_fraction"] =
-      damaged / static_cast<double>(s->fabric_state_.wa.size());
+      damaged / static_cast<double>(s->state().fabric().wa.size());
   state.counters["sim_time_us"] = s->time() * 1e6;
 }
 BENCHMARK(BM_ShellPlate10k)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -77,8 +77,8 @@ HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> plane
     return e;
   };
   for (std::size_t e = 0; e < ne; ++e) {
-    if (!s.eroded_[e]) continue;
-    for (int n : s.quads_[e]) {
+    if (!s.state().eroded()[e]) continue;
+    for (int n : s.quads()[e]) {
       if (first[n] < 0) {
         first[n] = static_cast<int>(e);
         continue;
@@ -91,10 +91,10 @@ HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> plane
   // (4 at both planes) of itself; one that does not has its copies there, counted as clusters.
   std::vector<std::uint8_t> touches(ne, 0); // bit 0: x = 0, bit 1: y = 0 (per root)
   for (std::size_t e = 0; e < ne; ++e) {
-    if (!s.eroded_[e]) continue;
-    for (int n : s.quads_[e]) {
-      if (planes[0] && on_symmetry_plane(s.x0_[n])) touches[root(static_cast<int>(e))] |= 1;
-      if (planes[1] && on_symmetry_plane(s.y0_[n])) touches[root(static_cast<int>(e))] |= 2;
+    if (!s.state().eroded()[e]) continue;
+    for (int n : s.quads()[e]) {
+      if (planes[0] && on_symmetry_plane(s.initial_x()[n])) touches[root(static_cast<int>(e))] |= 1;
+      if (planes[1] && on_symmetry_plane(s.initial_y()[n])) touches[root(static_cast<int>(e))] |= 2;
     }
   }
   const double copies = (planes[0] ? 2.0 : 1.0) * (planes[1] ? 2.0 : 1.0);
@@ -102,12 +102,11 @@ HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> plane
   std::vector<long long> count(ne, 0);
   HoleStats h;
   for (std::size_t e = 0; e < ne; ++e) {
-    if (!s.eroded_[e]) continue;
-    const auto& q = s.quads_[e];
-    const double d1[3] = {s.x0_[q[2]] - s.x0_[q[0]], s.y0_[q[2]] - s.y0_[q[0]],
-                          s.z0_[q[2]] - s.z0_[q[0]]};
-    const double d2[3] = {s.x0_[q[3]] - s.x0_[q[1]], s.y0_[q[3]] - s.y0_[q[1]],
-                          s.z0_[q[3]] - s.z0_[q[1]]};
+    if (!s.state().eroded()[e]) continue;
+    const auto& q = s.quads()[e];
+    const auto x0 = s.initial_x(), y0 = s.initial_y(), z0 = s.initial_z();
+    const double d1[3] = {x0[q[2]] - x0[q[0]], y0[q[2]] - y0[q[0]], z0[q[2]] - z0[q[0]]};
+    const double d2[3] = {x0[q[3]] - x0[q[1]], y0[q[3]] - y0[q[1]], z0[q[3]] - z0[q[1]]};
     const double cx = d1[1] * d2[2] - d1[2] * d2[1], cy = d1[2] * d2[0] - d1[0] * d2[2],
                  cz = d1[0] * d2[1] - d1[1] * d2[0];
     const double a = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
@@ -130,9 +129,9 @@ namespace {
 void precut_hole(shell::ShellSolver& s, const std::array<double, 2>& aim, double radius) {
   for (std::size_t e = 0; e < s.num_elements(); ++e) {
     double cx = 0, cy = 0;
-    for (int n : s.quads_[e]) cx += 0.25 * s.x0_[n], cy += 0.25 * s.y0_[n];
+    for (int n : s.quads()[e]) cx += 0.25 * s.initial_x()[n], cy += 0.25 * s.initial_y()[n];
     const double dx = cx - aim[0], dy = cy - aim[1];
-    if (dx * dx + dy * dy <= radius * radius) s.eroded_[e] = 1;
+    if (dx * dx + dy * dy <= radius * radius) s.erode_element(e);
   }
 }
 
@@ -257,12 +256,13 @@ struct CoupledRunner {
     if (intact) intact->assign(zs.size(), 0);
     const auto& s = *shell;
     for (std::size_t e = 0; e < s.num_elements(); ++e) {
-      const auto& q = s.quads_[e];
+      const auto& q = s.quads()[e];
+      const auto sx = s.state().x(), sy = s.state().y(), sz = s.state().z();
       double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, cx = 0, cy = 0, cz = 0;
       for (int n : q) {
-        x0 = std::min(x0, s.nx_[n]), x1 = std::max(x1, s.nx_[n]);
-        y0 = std::min(y0, s.ny_[n]), y1 = std::max(y1, s.ny_[n]);
-        cx += 0.25 * s.nx_[n], cy += 0.25 * s.ny_[n], cz += 0.25 * s.nz_[n];
+        x0 = std::min(x0, sx[n]), x1 = std::max(x1, sx[n]);
+        y0 = std::min(y0, sy[n]), y1 = std::max(y1, sy[n]);
+        cx += 0.25 * sx[n], cy += 0.25 * sy[n], cz += 0.25 * sz[n];
       }
       const int i0 = std::max(0, static_cast<int>(std::ceil((x0 - grid.origin[0]) / h - 0.5)));
       const int i1 =
@@ -277,7 +277,7 @@ struct CoupledRunner {
           const std::size_t col_ix = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
           if (!(d2 < best[col_ix])) continue;
           best[col_ix] = d2, zs[col_ix] = cz;
-          if (intact) (*intact)[col_ix] = s.eroded_[e] ? 0 : 1;
+          if (intact) (*intact)[col_ix] = s.state().eroded()[e] ? 0 : 1;
         }
     }
     return zs;
@@ -373,9 +373,11 @@ struct CoupledRunner {
     const std::size_t i = static_cast<std::size_t>(n);
     // Support and spring forces on the node (one of the two is zero on an edge node).
     std::array<double, 3> r{};
-    for (int d = 0; d < 3; ++d) r[d] = shell->reaction_[3 * i + d] + shell->fspr_[3 * i + d];
+    const auto& st = shell->state();
+    for (int d = 0; d < 3; ++d) r[d] = st.reactions()[3 * i + d] + st.spring_forces()[3 * i + d];
     for (int a = 0; a < 2; ++a) {
-      if (!planes[a] || !on_symmetry_plane(a == 0 ? shell->x0_[i] : shell->y0_[i])) continue;
+      if (!planes[a] || !on_symmetry_plane(a == 0 ? shell->initial_x()[i] : shell->initial_y()[i]))
+        continue;
       for (int d = 0; d < 3; ++d) r[d] = d == a ? 0.0 : 2.0 * r[d];
     }
     return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
@@ -419,8 +421,9 @@ struct CoupledRunner {
     double em_r = 0;
     if (em.second >= 0) {
       double cx = 0, cy = 0, cz = 0;
-      for (int n : shell->quads_[static_cast<std::size_t>(em.second)])
-        cx += 0.25 * shell->x0_[n], cy += 0.25 * shell->y0_[n], cz += 0.25 * shell->z0_[n];
+      for (int n : shell->quads()[static_cast<std::size_t>(em.second)])
+        cx += 0.25 * shell->initial_x()[n], cy += 0.25 * shell->initial_y()[n],
+            cz += 0.25 * shell->initial_z()[n];
       em_r = std::sqrt(cx * cx + cy * cy + cz * cz);
     }
     // One history row: each column's name and unit beside its value (the first row makes the

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace si::coupling {
@@ -19,11 +20,10 @@ inline void shape(double xi, double eta, double N[4]) {
 }
 
 double quad_area(const shell::ShellSolver& s, std::size_t e) {
-  const auto& q = s.quads_[e];
-  const double ax = s.x0_[q[2]] - s.x0_[q[0]], ay = s.y0_[q[2]] - s.y0_[q[0]],
-               az = s.z0_[q[2]] - s.z0_[q[0]];
-  const double bx = s.x0_[q[3]] - s.x0_[q[1]], by = s.y0_[q[3]] - s.y0_[q[1]],
-               bz = s.z0_[q[3]] - s.z0_[q[1]];
+  const auto& q = s.quads()[e];
+  const auto x0 = s.initial_x(), y0 = s.initial_y(), z0 = s.initial_z();
+  const double ax = x0[q[2]] - x0[q[0]], ay = y0[q[2]] - y0[q[0]], az = z0[q[2]] - z0[q[0]];
+  const double bx = x0[q[3]] - x0[q[1]], by = y0[q[3]] - y0[q[1]], bz = z0[q[3]] - z0[q[1]];
   const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
   return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
 }
@@ -35,13 +35,15 @@ double quad_area(const shell::ShellSolver& s, std::size_t e) {
 bool point_kinematics(const shell::ShellSolver& shell, const std::array<int, 4>& q, double xi,
                       double eta, double lag_s, double xp[3], double vp[3], double nn[3],
                       double N[4]) {
+  const shell::ShellState& s = shell.state();
+  const auto x = s.x(), y = s.y(), z = s.z(), vx = s.vx(), vy = s.vy(), vz = s.vz();
   double X[4][3], V[4][3];
   for (int a = 0; a < 4; ++a) {
     const int n = q[a];
-    V[a][0] = shell.vx_[n], V[a][1] = shell.vy_[n], V[a][2] = shell.vz_[n];
-    X[a][0] = shell.nx_[n] - lag_s * V[a][0];
-    X[a][1] = shell.ny_[n] - lag_s * V[a][1];
-    X[a][2] = shell.nz_[n] - lag_s * V[a][2];
+    V[a][0] = vx[n], V[a][1] = vy[n], V[a][2] = vz[n];
+    X[a][0] = x[n] - lag_s * V[a][0];
+    X[a][1] = y[n] - lag_s * V[a][1];
+    X[a][2] = z[n] - lag_s * V[a][2];
   }
   shape(xi, eta, N);
   for (int k = 0; k < 3; ++k) xp[k] = 0, vp[k] = 0;
@@ -164,15 +166,17 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
   last_force_ = {0, 0, 0};
   touched_.clear();
   const std::size_t np = pe_.size();
+  const auto eroded = shell.state().eroded();
+  const auto quads = shell.quads();
   // Serial over points: the scatter to shared nodes stays in a fixed order (thread-count
   // independent); the cost is small next to either solver's step.
   for (std::size_t p = 0; p < np; ++p) {
     const std::size_t e = pe_[p];
-    if (shell.eroded_[e]) { // eroded elements do not couple
+    if (eroded[e]) { // eroded elements do not couple
       pd_[p] = 0, pside_[p] = 0;
       continue;
     }
-    const auto& q = shell.quads_[e];
+    const auto& q = quads[e];
     double xp[3], vp[3], nn[3], N[4];
     if (!point_kinematics(shell, q, pxi_[p], peta_[p], lag_s, xp, vp, nn, N)) continue;
 
@@ -282,11 +286,11 @@ void PenaltyCoupling::hand_over(shell::ShellSolver& shell, double dta) {
       const double j = js_[3 * n + k];
       const double f = j / dta;
       fext_added_[3 * n + k] = f;
-      shell.fext_[3 * n + k] += f;
       handed_[k] += j;
       totals_.impulse_on_shell_N_s[k] += j;
       js_[3 * n + k] = 0;
     }
+  shell.add_external_forces(fext_added_);
   last_dta_ = dta;
 }
 
@@ -295,17 +299,36 @@ void PenaltyCoupling::account_shell_work(const shell::ShellSolver& shell,
                                          std::span<const double> vy_before,
                                          std::span<const double> vz_before) {
   const std::size_t nn = shell.num_nodes();
+  const auto vx = shell.state().vx(), vy = shell.state().vy(), vz = shell.state().vz();
   double w = 0;
   for (std::size_t n = 0; n < nn; ++n) {
     const double* f = &fext_added_[3 * n];
     if (f[0] == 0 && f[1] == 0 && f[2] == 0) continue;
     w += 0.5 * last_dta_ *
-         (f[0] * (vx_before[n] + shell.vx_[n]) + f[1] * (vy_before[n] + shell.vy_[n]) +
-          f[2] * (vz_before[n] + shell.vz_[n]));
+         (f[0] * (vx_before[n] + vx[n]) + f[1] * (vy_before[n] + vy[n]) +
+          f[2] * (vz_before[n] + vz[n]));
   }
   totals_.work_on_shell_J += w;
   std::fill(fext_added_.begin(), fext_added_.end(), 0.0);
   handed_ = {0, 0, 0};
+}
+
+void PenaltyCoupling::save_state(CouplingSnapshot& snap) const {
+  snap.pd = pd_, snap.js = js_, snap.fext_added = fext_added_, snap.pside = pside_;
+  snap.handed = handed_, snap.last_force = last_force_, snap.totals = totals_;
+  snap.active = active_, snap.max_d = max_d_, snap.last_dta = last_dta_;
+}
+
+void PenaltyCoupling::restore_state(const CouplingSnapshot& snap) {
+  if (snap.pd.size() != pd_.size() || snap.js.size() != js_.size())
+    throw std::invalid_argument("PenaltyCoupling::restore_state: snapshot of another model");
+  pd_ = snap.pd, js_ = snap.js, fext_added_ = snap.fext_added, pside_ = snap.pside;
+  handed_ = snap.handed, last_force_ = snap.last_force, totals_ = snap.totals;
+  active_ = snap.active, max_d_ = snap.max_d, last_dta_ = snap.last_dta;
+  // The per-call scratch is empty between calls; a call that threw may have left some.
+  for (std::size_t n : touched_)
+    du_[3 * n] = du_[3 * n + 1] = du_[3 * n + 2] = 0, touched_flag_[n] = 0;
+  touched_.clear();
 }
 
 // ------------------------------------------------------------------------------ CoupledStepper
@@ -318,13 +341,17 @@ CoupledStepper::CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& sh
 
 void CoupledStepper::step() {
   const std::size_t nn = shell_.num_nodes();
-  vbx_ = shell_.vx_, vby_ = shell_.vy_, vbz_ = shell_.vz_;
+  const shell::ShellState& ss = shell_.state();
+  vbx_.assign(ss.vx().begin(), ss.vx().end());
+  vby_.assign(ss.vy().begin(), ss.vy().end());
+  vbz_.assign(ss.vz().begin(), ss.vz().end());
   const double t0 = shell_.time();
   const double dts = shell_.step(); // takes the impulse handed over at the end of the last cycle
   const double dta = 0.5 * (shell_dt_prev_ + dts);
   coupling_.account_shell_work(shell_, vbx_, vby_, vbz_);
+  const auto reaction = ss.reactions();
   for (std::size_t n = 0; n < nn; ++n)
-    for (int k = 0; k < 3; ++k) support_impulse_[k] += shell_.reaction_[3 * n + k] * dta;
+    for (int k = 0; k < 3; ++k) support_impulse_[k] += reaction[3 * n + k] * dta;
   (void)t0;
   shell_dt_prev_ = dts;
 
@@ -354,16 +381,32 @@ void CoupledStepper::step() {
   ++cycle_;
 }
 
+void CoupledStepper::save_state(CoupledSnapshot& snap) const {
+  shell_.save_state(snap.shell);
+  coupling_.save_state(snap.coupling);
+  snap.cycle = cycle_, snap.last_dt = last_dt_, snap.shell_dt_prev = shell_dt_prev_;
+  snap.force = force_, snap.support_impulse = support_impulse_;
+}
+
+void CoupledStepper::restore_state(const CoupledSnapshot& snap) {
+  shell_.restore_state(snap.shell);
+  coupling_.restore_state(snap.coupling);
+  cycle_ = snap.cycle, last_dt_ = snap.last_dt, shell_dt_prev_ = snap.shell_dt_prev;
+  force_ = snap.force, support_impulse_ = snap.support_impulse;
+}
+
 std::array<double, 3> CoupledStepper::momentum() const {
   std::array<double, 3> p = euler_.momentum();
   const auto& T = euler_.totals();
   const std::size_t nn = shell_.num_nodes();
   const auto h = coupling_.pending_impulse();
   const auto& hf = coupling_.in_fext_impulse();
+  const auto mass = shell_.mass();
+  const auto vx = shell_.state().vx(), vy = shell_.state().vy(), vz = shell_.state().vz();
   for (std::size_t n = 0; n < nn; ++n) {
-    p[0] += shell_.mass_[n] * shell_.vx_[n];
-    p[1] += shell_.mass_[n] * shell_.vy_[n];
-    p[2] += shell_.mass_[n] * shell_.vz_[n];
+    p[0] += mass[n] * vx[n];
+    p[1] += mass[n] * vy[n];
+    p[2] += mass[n] * vz[n];
   }
   for (int k = 0; k < 3; ++k)
     p[k] += h[k] + hf[k] + T.outflow_momentum_N_s[k] + T.wall_impulse_N_s[k] - support_impulse_[k];

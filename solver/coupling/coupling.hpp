@@ -9,8 +9,9 @@
 // other way. The fluid part goes to the 8 Euler nodes around the point (trilinear weights, mass
 // weighted so massless nodes get nothing), the shell part to the element's 4 nodes (bilinear
 // weights). Both parts are applied as the same impulse: the momentum exchanged is equal and
-// opposite to round-off. Only the public APIs of the two solvers are used (see the report for the
-// hooks that would make this cheaper).
+// opposite to round-off. Only the public APIs of the two solvers are used: the shell's read-only
+// state (ShellSolver::state()) and its add_external_forces, the Euler's velocities, masses and
+// set_node_velocity.
 #include "euler/euler_solver.hpp"
 #include "shell/shell_solver.hpp"
 
@@ -60,6 +61,17 @@ struct CouplingTotals {
   double energy_J() const { return -(work_on_fluid_J + work_on_shell_J); }
 };
 
+/// The evolving state of a PenaltyCoupling (save_state / restore_state): per-point penetration
+/// and wet side, the shell impulse kept and handed over, the totals and last-call diagnostics.
+struct CouplingSnapshot {
+  std::vector<double> pd, js, fext_added;
+  std::vector<std::int8_t> pside;
+  std::array<double, 3> handed{0, 0, 0}, last_force{0, 0, 0};
+  CouplingTotals totals;
+  std::size_t active = 0;
+  double max_d = 0, last_dta = 0;
+};
+
 class PenaltyCoupling {
 public:
   PenaltyCoupling(const shell::ShellSolver& shell, const euler::EulerSolver& euler,
@@ -70,10 +82,11 @@ public:
   /// F dt now (nodal velocities) and keeps the opposite impulse for the shell (hand_over).
   void couple(euler::EulerSolver& euler, const shell::ShellSolver& shell, double dt, double lag_s);
 
-  /// Puts the kept shell impulse into the shell's external nodal forces (fext_) for its next
-  /// step, divided by that step's averaged step `dta` = (dt_prev + dt_next) / 2 (central
-  /// difference), so that the momentum it receives is the impulse exactly. Call after
-  /// ShellSolver::step() (which refreshes fext_) and before the next one.
+  /// Puts the kept shell impulse into the shell's external nodal forces
+  /// (ShellSolver::add_external_forces) for its next step, divided by that step's averaged step
+  /// `dta` = (dt_prev + dt_next) / 2 (central difference), so that the momentum it receives is
+  /// the impulse exactly. Call after ShellSolver::step() (which refreshes the external forces)
+  /// and before the next one.
   void hand_over(shell::ShellSolver& shell, double dta);
   /// Work of the impulse handed over on the shell, from its velocities before and after the step
   /// that took it. Call right after that step with the velocities saved before it.
@@ -93,6 +106,11 @@ public:
   /// Largest penetration among active points at the last call, m.
   double max_penetration() const { return max_d_; }
   double stiffness_N_m() const { return k0_; }
+
+  /// Copies the evolving state into `snap` (storage reused); restore_state puts it back, so
+  /// that a coupled step can be redone bitwise (with the shell and Euler states restored too).
+  void save_state(CouplingSnapshot& snap) const;
+  void restore_state(const CouplingSnapshot& snap);
 
 private:
   /// Adds the velocity increments of one couple() call to the touched Euler nodes (sorted, so
@@ -125,6 +143,16 @@ private:
 /// evaluated before each (the Euler sub-cycles only when its own step is the smaller one), then
 /// the impulse handed to the shell. Common step = min(Euler next_dt, shell stable_dt) whenever
 /// the shell's is the smaller; otherwise the Euler takes equal sub-steps of its stable size.
+/// The evolving state of a CoupledStepper: the shell's, the coupling's and the stepper's own
+/// (the Euler solver's is not in it: the caller saves that one).
+struct CoupledSnapshot {
+  shell::ShellSnapshot shell;
+  CouplingSnapshot coupling;
+  long long cycle = 0;
+  double last_dt = 0, shell_dt_prev = 0;
+  std::array<double, 3> force{0, 0, 0}, support_impulse{0, 0, 0};
+};
+
 class CoupledStepper {
 public:
   CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& shell,
@@ -145,6 +173,10 @@ public:
   shell::ShellSolver& shell() { return shell_; }
   const euler::EulerSolver& euler() const { return euler_; }
   const shell::ShellSolver& shell() const { return shell_; }
+  /// Saves / restores the shell, the coupling and the stepper (not the Euler solver): with the
+  /// Euler state restored as well, step() again gives the same results bitwise.
+  void save_state(CoupledSnapshot& snap) const;
+  void restore_state(const CoupledSnapshot& snap);
 
 private:
   euler::EulerSolver& euler_;

@@ -8,27 +8,31 @@
 namespace si::shell {
 
 void ShellSolver::fill_frame(ShellFrame& f) const {
-  const std::size_t nn = nx_.size(), ne = quads_.size();
-  f.x = nx_, f.y = ny_, f.z = nz_;
+  const ShellState& S = state_;
+  const Fabric58State& fabric_state = S.fabric();
+  const auto nx = S.x(), ny = S.y(), nz = S.z(), vx = S.vx(), vy = S.vy(), vz = S.vz();
+  const std::size_t nn = x0_.size(), ne = quads_.size();
+  f.x.assign(nx.begin(), nx.end()), f.y.assign(ny.begin(), ny.end());
+  f.z.assign(nz.begin(), nz.end());
   f.quads = quads_;
-  f.eroded = eroded_;
+  f.eroded.assign(S.eroded().begin(), S.eroded().end());
   f.point_fields.clear();
   f.cell_fields.clear();
   FieldArray disp{"displacement", "m", 3, std::vector<double>(3 * nn)};
   FieldArray vel{"velocity", "m/s", 3, std::vector<double>(3 * nn)};
   for (std::size_t n = 0; n < nn; ++n) {
-    disp.values[3 * n] = nx_[n] - x0_[n];
-    disp.values[3 * n + 1] = ny_[n] - y0_[n];
-    disp.values[3 * n + 2] = nz_[n] - z0_[n];
-    vel.values[3 * n] = vx_[n], vel.values[3 * n + 1] = vy_[n], vel.values[3 * n + 2] = vz_[n];
+    disp.values[3 * n] = nx[n] - x0_[n];
+    disp.values[3 * n + 1] = ny[n] - y0_[n];
+    disp.values[3 * n + 2] = nz[n] - z0_[n];
+    vel.values[3 * n] = vx[n], vel.values[3 * n + 1] = vy[n], vel.values[3 * n + 2] = vz[n];
   }
   f.point_fields.push_back(std::move(disp));
   f.point_fields.push_back(std::move(vel));
 
   const bool fabric = material_.kind == MaterialKind::fabric58;
-  const std::uint8_t* failed = fabric ? fabric_state_.failed.data() : pfailed_.data();
+  const std::uint8_t* failed = fabric ? fabric_state.failed.data() : S.point_failed().data();
   const char* dname[3] = {"damage_a", "damage_b", "damage_s"};
-  const std::vector<double>* dsrc[3] = {&fabric_state_.wa, &fabric_state_.wb, &fabric_state_.ws};
+  const std::vector<double>* dsrc[3] = {&fabric_state.wa, &fabric_state.wb, &fabric_state.ws};
   std::vector<FieldArray> mean(3), layer(3 * npt_);
   for (int d = 0; d < 3; ++d) {
     mean[d] = {dname[d], "1", 1, std::vector<double>(ne, 0.0)};
@@ -46,7 +50,7 @@ void ShellSolver::fill_frame(ShellFrame& f) const {
       const std::size_t p = e * npt_ + k;
       nfail.values[e] += failed[p];
       if (!fabric) continue;
-      eeff.values[e] = std::max(eeff.values[e], fabric_state_.eps_eff[p]);
+      eeff.values[e] = std::max(eeff.values[e], fabric_state.eps_eff[p]);
       for (int d = 0; d < 3; ++d) {
         const double w = (*dsrc[d])[p];
         layer[d * npt_ + k].values[e] = w;
@@ -54,7 +58,7 @@ void ShellSolver::fill_frame(ShellFrame& f) const {
         dmean.values[e] += w / (3.0 * npt_);
       }
     }
-    ero.values[e] = eroded_[e];
+    ero.values[e] = S.eroded()[e];
   }
   for (auto& m : mean) f.cell_fields.push_back(std::move(m));
   f.cell_fields.push_back(std::move(dmean));
@@ -65,14 +69,14 @@ void ShellSolver::fill_frame(ShellFrame& f) const {
   if (fabric_model_.nonlocal) { // the measure nonlocal erosion compares (docs/fabric58.md)
     FieldArray enl{"effective_strain_nonlocal_max", "1", 1, std::vector<double>(ne, 0.0)};
     for (std::size_t p = 0; p < ne * static_cast<std::size_t>(npt_); ++p)
-      enl.values[p / npt_] = std::max(enl.values[p / npt_], fabric_state_.eps_nl[p]);
+      enl.values[p / npt_] = std::max(enl.values[p / npt_], fabric_state.eps_nl[p]);
     f.cell_fields.push_back(std::move(enl));
   }
   const char* rname[8] = {"N_xx", "N_yy", "N_xy", "M_xx", "M_yy", "M_xy", "Q_x", "Q_y"};
   const char* runit[8] = {"N/m", "N/m", "N/m", "N", "N", "N", "N/m", "N/m"};
   for (int c = 0; c < 8; ++c) {
     FieldArray a{rname[c], runit[c], 1, std::vector<double>(ne)};
-    for (std::size_t e = 0; e < ne; ++e) a.values[e] = res_[8 * e + c];
+    for (std::size_t e = 0; e < ne; ++e) a.values[e] = S.resultants()[8 * e + c];
     f.cell_fields.push_back(std::move(a));
   }
 }

@@ -9,6 +9,7 @@
 #include "core/mesh.hpp"
 #include "shell/fabric58.hpp"
 #include "shell/nonlocal.hpp"
+#include "shell/shell_state.hpp"
 
 #include <array>
 #include <cstddef>
@@ -102,15 +103,6 @@ struct PressureLoad {
 enum Dof : unsigned { dof_x = 1, dof_y = 2, dof_z = 4, dof_rx = 8, dof_ry = 16, dof_rz = 32 };
 inline constexpr unsigned dof_translations = 7u, dof_rotations = 56u, dof_all = 63u;
 
-struct Energies {
-  double kinetic = 0, internal = 0, hourglass = 0, eroded = 0, spring = 0, damping = 0;
-  double external_work = 0; ///< loads + prescribed-motion reactions
-  double initial_kinetic = 0;
-  double total() const { return kinetic + internal + hourglass + eroded + spring + damping; }
-  /// energy balance error: total - (initial kinetic + external work)
-  double error() const { return total() - initial_kinetic - external_work; }
-};
-
 class ShellSolver {
 public:
   ShellSolver(const ShellMesh& mesh, const ShellSection& section, const ShellMaterial& material,
@@ -139,9 +131,9 @@ public:
   void run_until(double t_end_s, long long max_cycles = 0);
 
   // --- results ---
-  double time() const { return time_; }
-  long long cycle() const { return cycle_; }
-  double stable_dt() const { return dt_next_; }
+  double time() const { return state_.time; }
+  long long cycle() const { return state_.cycle; }
+  double stable_dt() const { return state_.dt_next; }
   Energies energies() const;
   std::size_t eroded_count() const;
   /// Largest effective strain the erosion criterion compares (the disk average under nonlocal
@@ -151,7 +143,7 @@ public:
   /// Notes on the fabric law for the run log: the card's warnings (raised strains, ...) and, with
   /// the crack band, the element size range against h_ref and the snap-back limit.
   std::vector<std::string> material_notes() const;
-  std::size_t num_nodes() const { return nx_.size(); }
+  std::size_t num_nodes() const { return x0_.size(); }
   std::size_t num_elements() const { return quads_.size(); }
   int points_per_element() const { return npt_; }
   /// Bytes held by the node, element and point arrays (material history included).
@@ -170,33 +162,37 @@ public:
   /// Sum of the reaction forces (exerted by the supports/springs on the structure) of a set.
   std::array<double, 3> set_reaction(const std::string& name) const;
 
-  // --- state (structs of arrays; read by tests and the coupling) ---
-  std::vector<double> nx_, ny_, nz_;   ///< current positions
-  std::vector<double> x0_, y0_, z0_;   ///< initial positions
-  std::vector<double> vx_, vy_, vz_;   ///< velocities (half step)
-  std::vector<double> wx_, wy_, wz_;   ///< angular velocities (half step)
-  std::vector<double> mass_, inertia_; ///< lumped translational mass, rotational inertia
-  std::vector<double> fint_;           ///< 6 per node: internal + hourglass forces/moments
-  std::vector<double> fext_;           ///< 3 per node: external loads (pressure)
-  std::vector<double> fspr_;           ///< 3 per node: spring forces on the node
-  std::vector<double> reaction_;       ///< 3 per node: support + spring forces on the node
+  // --- state ---
+  /// The evolving state, read-only (positions, velocities, forces, eroded flags, ...).
+  const ShellState& state() const { return state_; }
+  /// Copies the evolving state into `snap` (its storage is reused). With restore_state it lets
+  /// a caller redo a step: restore, then step() again gives the same results bitwise. The setup
+  /// (mesh, boundaries, loads, springs) is not in it and must not change in between.
+  void save_state(ShellSnapshot& snap) const;
+  /// Puts back a state saved by save_state of this solver; throws std::invalid_argument when its
+  /// sizes (nodes, elements, points, springs) do not match.
+  void restore_state(const ShellSnapshot& snap);
 
-  std::vector<std::array<int, 4>> quads_;
-  std::vector<double> cos2f_, sin2f_;     ///< element 0-deg fibre angle from the local e1 (2 phi)
-  std::vector<double> efor_;              ///< 24 per element: global nodal forces (internal)
-  std::vector<double> eext_;              ///< 12 per element: nodal pressure forces
-  std::vector<double> res_;               ///< 8 per element: Nxx Nyy Nxy Mxx Myy Mxy Qx Qy
-  std::vector<double> hgq_;               ///< 5 per element: hourglass generalised forces
-  std::vector<double> gam_;               ///< 2 per element: transverse shear strains
-  std::vector<double> eint_, ehg_, wext_; ///< per element energies, J
-  std::vector<double> dte_;               ///< per element critical step, s
-  std::vector<std::uint8_t> eroded_;
-  std::vector<double> pstrain_;       ///< 3 per point: exx eyy gxy in the element frame
-  std::vector<std::uint8_t> pfailed_; ///< elastic material: point failed
-  Fabric58State fabric_state_;
+  // --- model (fixed after construction) ---
+  std::span<const std::array<int, 4>> quads() const { return quads_; }
+  std::span<const double> initial_x() const { return x0_; } ///< initial positions
+  std::span<const double> initial_y() const { return y0_; }
+  std::span<const double> initial_z() const { return z0_; }
+  std::span<const double> mass() const { return mass_; }       ///< lumped translational mass
+  std::span<const double> inertia() const { return inertia_; } ///< lumped rotational inertia
 
-  // Through-thickness rule (zeta in [-1, 1], weights sum to 2) and layer angles per point.
-  std::vector<double> zeta_, weight_, cos2a_, sin2a_;
+  // --- state changes from outside the time loop ---
+  /// Angular velocity of every node, rad/s.
+  void set_angular_velocity(std::span<const double> wx, std::span<const double> wy,
+                            std::span<const double> wz);
+  /// Current position of every node, m (tests; the next element pass strains from there).
+  void set_positions(std::span<const double> x, std::span<const double> y,
+                     std::span<const double> z);
+  /// Marks element `e` eroded: the next element pass skips it (a pre-cut hole).
+  void erode_element(std::size_t e);
+  /// Adds `f` (3 per node, N) to the external nodal forces; step() refreshes them (loads) at
+  /// its end, so forces added after one step act on the next (the coupling's impulse).
+  void add_external_forces(std::span<const double> f);
 
 private:
   struct FixSet {
@@ -206,20 +202,26 @@ private:
     std::array<double, 6> value;
     std::vector<std::pair<double, double>> curve;
   };
-  struct Spring {
+  struct Spring { // its slip and force are in the state (ShellState::spring_slip, ...)
     int node;
     double dx, dy, dz; ///< unit direction
     double k, fy;
-    double plastic = 0; ///< plastic slip along the direction, m
-    double force = 0;   ///< current force along d on the node (negative = resisting)
   };
   struct SpringSet {
     std::string name;
     std::size_t first, count;
   };
 
-  void update_springs();
+  // Construction (shell_solver.cpp, shell_points.cpp).
+  double init_material(); ///< wave speed and moduli; returns the density
+  void init_thickness_rule();
+  std::vector<double> init_elements(const ShellMesh& mesh, double rho); ///< returns sqrt(A0)
+  void init_adjacency();
   void init_points(const std::vector<double>& size0);
+  // Time step (integrator.cpp, boundary.cpp, shell_springs.cpp).
+  void update_springs();
+  void apply_constraints(double dt, double dta);
+  void add_nodal_force_work(double dt);
   void finish_forces(long long bad, double dtmin);
   double kinetic_energy(bool synchronised) const;
   std::vector<std::string> reaction_set_names() const; ///< fixed and spring sets, sorted
@@ -244,12 +246,16 @@ private:
   };
   std::vector<NodalForce> nodal_forces_;
   void apply_nodal_forces();
-  double time_ = 0, dt_prev_ = 0, dt_next_ = 0;
-  long long cycle_ = 0;
-  double kinetic_prev_ = 0;
-  Energies acc_; ///< accumulated: spring, damping, external work (bc part), initial kinetic
-  bool started_ = false;
   std::vector<int> fixed_nodes_; ///< nodes with any constrained DOF (reaction bookkeeping)
+
+  ShellState state_; ///< everything that evolves (save_state / restore_state)
+  // Model: initial positions, lumped mass and inertia, connectivity, element fibre angle
+  // (2 phi from the local e1), through-thickness rule (zeta in [-1, 1], weights sum to 2) and
+  // the layer angle (2 alpha) of each point.
+  std::vector<double> x0_, y0_, z0_, mass_, inertia_;
+  std::vector<std::array<int, 4>> quads_;
+  std::vector<double> cos2f_, sin2f_;
+  std::vector<double> zeta_, weight_, cos2a_, sin2a_;
 };
 
 /// The laminate of a case: thickness, one Gauss point per layer, the layer angles.

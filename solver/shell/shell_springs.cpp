@@ -144,27 +144,33 @@ void ShellSolver::add_springs(const std::string& name, std::span<const int> node
   }
   set.count = springs_.size() - set.first;
   spring_sets_.push_back(set);
+  state_.resize(x0_.size(), quads_.size(), state_.num_points(), springs_.size());
 }
 
 void ShellSolver::update_springs() {
+  ShellState& S = state_;
+  const auto x = S.x(), y = S.y(), z = S.z(), fspr = S.spring_forces();
+  const auto slip_of = S.spring_slip(), force = S.spring_force();
   for (const auto& s : springs_) {
-    fspr_[3 * s.node] = fspr_[3 * s.node + 1] = fspr_[3 * s.node + 2] = 0.0;
+    fspr[3 * s.node] = fspr[3 * s.node + 1] = fspr[3 * s.node + 2] = 0.0;
   }
-  for (auto& s : springs_) {
+  for (std::size_t i = 0; i < springs_.size(); ++i) {
+    const Spring& s = springs_[i];
+    double& plastic = slip_of[i];
     const int n = s.node;
-    const double u = s.dx * (nx_[n] - x0_[n]) + s.dy * (ny_[n] - y0_[n]) + s.dz * (nz_[n] - z0_[n]);
-    double f = s.k * (u - s.plastic); // spring tension (positive when stretched)
+    const double u = s.dx * (x[n] - x0_[n]) + s.dy * (y[n] - y0_[n]) + s.dz * (z[n] - z0_[n]);
+    double f = s.k * (u - plastic); // spring tension (positive when stretched)
     if (std::abs(f) > s.fy) {
       const double fs = f > 0 ? s.fy : -s.fy;
-      const double slip = (u - s.plastic) - fs / s.k;
-      acc_.spring += s.fy * std::abs(slip); // plastic dissipation
-      s.plastic += slip;
+      const double slip = (u - plastic) - fs / s.k;
+      S.acc.spring += s.fy * std::abs(slip); // plastic dissipation
+      plastic += slip;
       f = fs;
     }
-    s.force = -f;
-    fspr_[3 * n] -= f * s.dx;
-    fspr_[3 * n + 1] -= f * s.dy;
-    fspr_[3 * n + 2] -= f * s.dz;
+    force[i] = -f;
+    fspr[3 * n] -= f * s.dx;
+    fspr[3 * n + 1] -= f * s.dy;
+    fspr[3 * n + 2] -= f * s.dz;
   }
 }
 
@@ -180,7 +186,7 @@ std::vector<std::string> ShellSolver::material_notes() const {
     notes.emplace_back(buf);
   }
   if (!fabric_model_.regularized) return notes;
-  const auto& b = fabric_state_.band;
+  const auto& b = state_.fabric().band;
   if (b.empty()) return notes;
   const auto [lo, hi] = std::minmax_element(b.begin(), b.end());
   const double h_ref = fabric_model_.card.h_ref_m;

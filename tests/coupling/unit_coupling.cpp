@@ -34,7 +34,7 @@ TEST(Coupling, MomentumOfTheFreeFlyingSystemIsConserved) {
   auto shell_pz = [&] {
     double pz = 0;
     for (std::size_t n = 0; n < s.shell->num_nodes(); ++n)
-      pz += s.shell->mass_[n] * s.shell->vz_[n];
+      pz += s.shell->mass()[n] * s.shell->state().vz()[n];
     return pz;
   };
   const double ps0 = shell_pz();
@@ -76,7 +76,7 @@ TEST(Coupling, ImpulsesOnFluidAndShellAreEqualAndOpposite) {
 TEST(Coupling, ErodedElementsDoNotCouple) {
   RigParams p = free_flying();
   Rig s = make_rig(p);
-  std::fill(s.shell->eroded_.begin(), s.shell->eroded_.end(), 1);
+  for (std::size_t e = 0; e < s.shell->num_elements(); ++e) s.shell->erode_element(e);
   for (int c = 0; c < 60; ++c) s.stepper->step();
   EXPECT_EQ(s.stepper->coupling().active_points(), 0u);
   EXPECT_EQ(norm(s.stepper->coupling().totals().impulse_on_fluid_N_s), 0.0);
@@ -119,7 +119,7 @@ double mass_behind_plate(const Rig& s, const RigParams& p) {
     for (int i = 0; i < g.cells[0]; ++i) {
       const double x = g.origin[0] + (i + 0.5) * h, y = g.origin[1] + (j + 0.5) * h;
       const long a = std::lround((x + w) / (2 * w) * n), b = std::lround((y + w) / (2 * w) * n);
-      const double zs = s.shell->nz_[static_cast<std::size_t>(a + (n + 1) * b)];
+      const double zs = s.shell->state().z()[static_cast<std::size_t>(a + (n + 1) * b)];
       for (int k = 0; k < g.cells[2]; ++k) {
         const double zc = g.origin[2] + (k + 0.5) * h;
         if (zc < zs - 0.5 * p.plate_thickness_m - 2 * h) behind += m[g.index(i, j, k)];
@@ -149,7 +149,7 @@ TEST(Coupling, ThinFilmOnAReboundingPlateStaysOnItsSide) {
   double leak_max = 0, zmin = 0, zmax_after = -1;
   while (s.stepper->time() < 2.0e-3) {
     s.stepper->step();
-    const double zc = s.shell->nz_[centre];
+    const double zc = s.shell->state().z()[centre];
     zmin = std::min(zmin, zc);
     if (zmin < -0.005) zmax_after = std::max(zmax_after, zc);
     leak_max = std::max(leak_max, mass_behind_plate(s, p));

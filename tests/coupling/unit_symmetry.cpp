@@ -126,18 +126,18 @@ TEST(Symmetry, ClustersCountTheirMirrorImages) {
   const auto at = [&](double x, double y) {
     for (std::size_t e = 0; e < 16; ++e) {
       double cx = 0, cy = 0;
-      for (int n : s.quads_[e]) cx += 0.25 * s.x0_[n], cy += 0.25 * s.y0_[n];
+      for (int n : s.quads()[e]) cx += 0.25 * s.initial_x()[n], cy += 0.25 * s.initial_y()[n];
       if (std::abs(cx - x) < 1e-9 && std::abs(cy - y) < 1e-9) return e;
     }
     return std::size_t{99};
   };
-  s.eroded_[at(0.05, 0.05)] = 1; // the corner element at the centre of the plate
+  s.erode_element(at(0.05, 0.05)); // the corner element at the centre of the plate
   HoleStats h = eroded_clusters(s, {true, true});
   EXPECT_EQ(h.clusters, 1);
   EXPECT_EQ(h.largest_elements, 4);
   EXPECT_NEAR(h.area_m2, 0.04, 1e-12);
-  s.eroded_[at(0.25, 0.05)] = 1; // on the y = 0 plane only, apart from the first
-  s.eroded_[at(0.35, 0.35)] = 1; // away from both planes
+  s.erode_element(at(0.25, 0.05)); // on the y = 0 plane only, apart from the first
+  s.erode_element(at(0.35, 0.35)); // away from both planes
   h = eroded_clusters(s, {true, true});
   EXPECT_EQ(h.clusters, 1 + 2 + 4);
   EXPECT_EQ(h.largest_elements, 4);

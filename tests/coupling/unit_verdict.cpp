@@ -134,15 +134,15 @@ TEST(Verdict, ErodedClustersConnectThroughSharedNodes) {
   const auto share_corner = [&](std::size_t a) {
     for (std::size_t b = 0; b < 16; ++b) {
       int shared = 0;
-      for (int n : s.quads_[a])
-        for (int m : s.quads_[b]) shared += n == m;
+      for (int n : s.quads()[a])
+        for (int m : s.quads()[b]) shared += n == m;
       if (shared == 1) return b;
     }
     return a;
   };
   const std::size_t a = 0, b = share_corner(0);
   ASSERT_NE(a, b);
-  s.eroded_[a] = s.eroded_[b] = 1;
+  s.erode_element(a), s.erode_element(b);
   HoleStats h = eroded_clusters(s);
   EXPECT_EQ(h.clusters, 1);
   EXPECT_EQ(h.largest_elements, 2);
@@ -151,13 +151,13 @@ TEST(Verdict, ErodedClustersConnectThroughSharedNodes) {
   std::size_t far = 16;
   for (std::size_t e = 0; e < 16 && far == 16; ++e) {
     bool touches = false;
-    for (int n : s.quads_[e])
+    for (int n : s.quads()[e])
       for (std::size_t o : {a, b})
-        for (int m : s.quads_[o]) touches = touches || n == m;
+        for (int m : s.quads()[o]) touches = touches || n == m;
     if (!touches) far = e;
   }
   ASSERT_LT(far, 16u);
-  s.eroded_[far] = 1;
+  s.erode_element(far);
   h = eroded_clusters(s);
   EXPECT_EQ(h.clusters, 2);
   EXPECT_EQ(h.largest_elements, 2);

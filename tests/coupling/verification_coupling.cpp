@@ -47,7 +47,8 @@ TEST(CoupledImpact, HeavyFixedPlateStopsTheGelatinWithImpulseNearMV0) {
   EXPECT_LT(peak, 1.5 * hammer);
   // Plate momentum = impulse taken from the gelatin + support impulse (exact bookkeeping).
   double ps = 0;
-  for (std::size_t n = 0; n < s.shell->num_nodes(); ++n) ps += s.shell->mass_[n] * s.shell->vz_[n];
+  for (std::size_t n = 0; n < s.shell->num_nodes(); ++n)
+    ps += s.shell->mass()[n] * s.shell->state().vz()[n];
   const auto& T = s.stepper->coupling().totals();
   const double taken = T.impulse_on_shell_N_s[2] - s.stepper->coupling().in_fext_impulse()[2];
   EXPECT_NEAR(ps, taken + s.stepper->support_impulse()[2], 1e-10 * mv0);
@@ -63,7 +64,8 @@ TEST(CoupledImpact, LightFreePlateTakesTheMomentumTheGelatinLoses) {
   const double t_end = 0.5e-3;
   while (s.stepper->time() < t_end) s.stepper->step();
   double ps = 0;
-  for (std::size_t n = 0; n < s.shell->num_nodes(); ++n) ps += s.shell->mass_[n] * s.shell->vz_[n];
+  for (std::size_t n = 0; n < s.shell->num_nodes(); ++n)
+    ps += s.shell->mass()[n] * s.shell->state().vz()[n];
   const auto& T = s.euler->totals();
   const double lost = (s.euler->momentum()[2] + T.outflow_momentum_N_s[2]) - pe0; // > 0
   const double in_transit = s.stepper->coupling().in_fext_impulse()[2];
@@ -74,7 +76,7 @@ TEST(CoupledImpact, LightFreePlateTakesTheMomentumTheGelatinLoses) {
   EXPECT_LT(std::abs(-ps - in_transit - lost) / lost, 1e-8);
   // The plate moves down, slower than the gelatin started.
   double mplate = 0;
-  for (double m : s.shell->mass_) mplate += m;
+  for (double m : s.shell->mass()) mplate += m;
   EXPECT_LT(ps / mplate, 0.0);
   EXPECT_GT(ps / mplate, -p.velocity_m_s);
 }

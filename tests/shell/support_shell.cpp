@@ -36,7 +36,7 @@ std::pair<double, double> clamped_plate_pressure_alpha(int n) {
   s.add_pressure(p);
   s.run_until(5 * p.rise_time_s);
   const int centre = n / 2 + (n / 2) * (n + 1);
-  const double w = -(s.nz_[centre] - s.z0_[centre]);
+  const double w = -(s.state().z()[centre] - s.initial_z()[centre]);
   const Energies e = s.energies();
   return {w * D / (q * a * a * a * a), e.hourglass / e.internal};
 }
@@ -56,12 +56,12 @@ std::pair<double, double> pinched_cylinder(int n) {
   double last = 0;
   for (int block = 0; block < 2000; ++block) {
     for (int i = 0; i < 500; ++i) s.step();
-    const double w = -(s.nz_[0] - s.z0_[0]);
+    const double w = -(s.state().z()[0] - s.initial_z()[0]);
     if (block > 5 && std::abs(w - last) < 1e-6 * std::abs(w)) break;
     last = w;
   }
   const Energies e = s.energies();
-  return {-(s.nz_[0] - s.z0_[0]), e.hourglass / e.internal};
+  return {-(s.state().z()[0] - s.initial_z()[0]), e.hourglass / e.internal};
 }
 
 ShellMesh patch_mesh() {
@@ -104,13 +104,15 @@ ShellMesh roof_mesh(double radius, double length, double angle_deg, int n_arc, i
 
 std::array<double, 6> global_resultants(const ShellSolver& s, std::size_t e) {
   // e1 as the solver defines it: the mean of edges 0-1 and 3-2, in the element plane.
-  const auto& q = s.quads_[e];
-  const double ex = s.nx_[q[1]] - s.nx_[q[0]] + s.nx_[q[2]] - s.nx_[q[3]];
-  const double ey = s.ny_[q[1]] - s.ny_[q[0]] + s.ny_[q[2]] - s.ny_[q[3]];
+  const auto& q = s.quads()[e];
+  const double ex =
+      s.state().x()[q[1]] - s.state().x()[q[0]] + s.state().x()[q[2]] - s.state().x()[q[3]];
+  const double ey =
+      s.state().y()[q[1]] - s.state().y()[q[0]] + s.state().y()[q[2]] - s.state().y()[q[3]];
   const double l = std::hypot(ex, ey), c = ex / l, sn = ey / l;
   std::array<double, 6> out{};
   for (int part = 0; part < 2; ++part) {
-    const double* r = &s.res_[8 * e + 3 * part];
+    const double* r = &s.state().resultants()[8 * e + 3 * part];
     const double xx = r[0], yy = r[1], xy = r[2];
     out[3 * part] = c * c * xx + sn * sn * yy - 2 * c * sn * xy;
     out[3 * part + 1] = sn * sn * xx + c * c * yy + 2 * c * sn * xy;
@@ -126,6 +128,21 @@ double mean_period(const std::vector<double>& t, const std::vector<double>& s) {
       cross.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-s[i - 1]) / (s[i] - s[i - 1]));
   if (cross.size() < 2) throw std::runtime_error("mean_period: fewer than two crossings");
   return 2.0 * (cross.back() - cross.front()) / (cross.size() - 1);
+}
+
+NodeArrays nodes_of(const ShellSolver& s) {
+  const ShellState& st = s.state();
+  const auto copy = [](std::span<const double> v) {
+    return std::vector<double>(v.begin(), v.end());
+  };
+  return {copy(st.x()),  copy(st.y()),  copy(st.z()),  copy(st.vx()), copy(st.vy()),
+          copy(st.vz()), copy(st.wx()), copy(st.wy()), copy(st.wz())};
+}
+
+void put_nodes(ShellSolver& s, const NodeArrays& a) {
+  s.set_positions(a.x, a.y, a.z);
+  s.set_velocity(a.vx, a.vy, a.vz);
+  s.set_angular_velocity(a.wx, a.wy, a.wz);
 }
 
 } // namespace si::shell::test

@@ -38,4 +38,12 @@ std::array<double, 6> global_resultants(const ShellSolver& s, std::size_t e);
 /// Mean period from the zero crossings (both ways) of a sampled signal (linear interpolation).
 double mean_period(const std::vector<double>& t, const std::vector<double>& s);
 
+/// Copies of a solver's node positions and (angular) velocities to edit in a test and put back
+/// with put_nodes (set_positions, set_velocity, set_angular_velocity).
+struct NodeArrays {
+  std::vector<double> x, y, z, vx, vy, vz, wx, wy, wz;
+};
+NodeArrays nodes_of(const ShellSolver& s);
+void put_nodes(ShellSolver& s, const NodeArrays& a);
+
 } // namespace si::shell::test

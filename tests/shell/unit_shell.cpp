@@ -64,7 +64,7 @@ TEST(ShellUnit, CriticalStepFormula) {
   opt.dt_safety = 0.67;
   ShellSolver s(mesh, section(0.001, 2), steel(), opt);
   const double c = std::sqrt(2.0e11 / (7800.0 * (1 - 0.09)));
-  EXPECT_NEAR(s.dte_[0], (a * b / b) / c, 1e-15);
+  EXPECT_NEAR(s.state().critical_dt()[0], (a * b / b) / c, 1e-15);
   EXPECT_NEAR(s.stable_dt(), 0.67 * a / c, 1e-15);
 }
 
@@ -73,7 +73,7 @@ TEST(ShellUnit, LumpedMassAndInertia) {
   const double h = 0.004;
   ShellSolver s(mesh, section(h, 2), steel(), {});
   double m = 0, I = 0;
-  for (std::size_t n = 0; n < s.num_nodes(); ++n) m += s.mass_[n], I += s.inertia_[n];
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) m += s.mass()[n], I += s.inertia()[n];
   EXPECT_NEAR(m, 7800.0 * h * 0.06, 1e-12 * m);
   const double A = 0.05 * 0.05; // element area
   EXPECT_NEAR(I, m * std::max(h * h / 12, A / 8), 1e-12 * I);
@@ -83,19 +83,21 @@ TEST(ShellUnit, RigidBodyVelocityGivesNoStrainOrForce) {
   ShellMesh mesh = curved_patch();
   ShellSolver s(mesh, section(0.002, 3), steel(), {});
   const std::array<double, 3> w{0.3, -1.2, 0.7}, v0{2.0, -1.0, 0.5};
+  test::NodeArrays na = test::nodes_of(s);
   for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-    const double r[3] = {s.nx_[n], s.ny_[n], s.nz_[n]};
-    s.vx_[n] = v0[0] + w[1] * r[2] - w[2] * r[1];
-    s.vy_[n] = v0[1] + w[2] * r[0] - w[0] * r[2];
-    s.vz_[n] = v0[2] + w[0] * r[1] - w[1] * r[0];
-    s.wx_[n] = w[0], s.wy_[n] = w[1], s.wz_[n] = w[2];
+    const double r[3] = {na.x[n], na.y[n], na.z[n]};
+    na.vx[n] = v0[0] + w[1] * r[2] - w[2] * r[1];
+    na.vy[n] = v0[1] + w[2] * r[0] - w[0] * r[2];
+    na.vz[n] = v0[2] + w[0] * r[1] - w[1] * r[0];
+    na.wx[n] = w[0], na.wy[n] = w[1], na.wz[n] = w[2];
   }
+  test::put_nodes(s, na);
   s.compute_forces(1e-4);
   double emax = 0, fmax = 0, hmax = 0;
-  for (double e : s.pstrain_) emax = std::max(emax, std::abs(e));
-  for (double f : s.fint_) fmax = std::max(fmax, std::abs(f));
-  for (double q : s.hgq_) hmax = std::max(hmax, std::abs(q));
-  for (double g : s.gam_) emax = std::max(emax, std::abs(g));
+  for (double e : s.state().point_strains()) emax = std::max(emax, std::abs(e));
+  for (double f : s.state().internal_forces()) fmax = std::max(fmax, std::abs(f));
+  for (double q : s.state().hourglass_forces()) hmax = std::max(hmax, std::abs(q));
+  for (double g : s.state().shear_strains()) emax = std::max(emax, std::abs(g));
   EXPECT_LT(emax, 1e-17);
   EXPECT_LT(fmax, 1e-5); // N; a strain of 1e-4 would give ~1e4 N here
   EXPECT_LT(hmax, 1e-5);
@@ -108,23 +110,26 @@ TEST(ShellUnit, FiniteRotationRotatesForces) {
   ShellSolver s(mesh, section(0.002, 3), steel(), {});
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  test::NodeArrays na = test::nodes_of(s);
   for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-    s.vx_[n] = u(rng), s.vy_[n] = u(rng), s.vz_[n] = u(rng);
-    s.wx_[n] = 20 * u(rng), s.wy_[n] = 20 * u(rng), s.wz_[n] = 20 * u(rng);
+    na.vx[n] = u(rng), na.vy[n] = u(rng), na.vz[n] = u(rng);
+    na.wx[n] = 20 * u(rng), na.wy[n] = 20 * u(rng), na.wz[n] = 20 * u(rng);
   }
+  test::put_nodes(s, na);
   s.compute_forces(1e-5);
-  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-    s.vx_[n] = s.vy_[n] = s.vz_[n] = s.wx_[n] = s.wy_[n] = s.wz_[n] = 0.0;
-  }
+  for (auto* v : {&na.vx, &na.vy, &na.vz, &na.wx, &na.wy, &na.wz}) v->assign(s.num_nodes(), 0.0);
+  test::put_nodes(s, na);
   s.compute_forces(0.0);
-  const std::vector<double> f0 = s.fint_;
+  const auto fint = s.state().internal_forces();
+  const std::vector<double> f0(fint.begin(), fint.end());
   const auto R = rotation({1.0, 2.0, -0.5}, 0.9);
   for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-    const double r[3] = {s.nx_[n], s.ny_[n], s.nz_[n]};
-    s.nx_[n] = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
-    s.ny_[n] = R[3] * r[0] + R[4] * r[1] + R[5] * r[2];
-    s.nz_[n] = R[6] * r[0] + R[7] * r[1] + R[8] * r[2];
+    const double r[3] = {na.x[n], na.y[n], na.z[n]};
+    na.x[n] = R[0] * r[0] + R[1] * r[1] + R[2] * r[2];
+    na.y[n] = R[3] * r[0] + R[4] * r[1] + R[5] * r[2];
+    na.z[n] = R[6] * r[0] + R[7] * r[1] + R[8] * r[2];
   }
+  test::put_nodes(s, na);
   s.compute_forces(0.0);
   double fscale = 0, err = 0;
   for (std::size_t n = 0; n < s.num_nodes(); ++n)
@@ -132,7 +137,7 @@ TEST(ShellUnit, FiniteRotationRotatesForces) {
       const double* a = &f0[6 * n + 3 * part];
       for (int i = 0; i < 3; ++i) {
         const double rf = R[3 * i] * a[0] + R[3 * i + 1] * a[1] + R[3 * i + 2] * a[2];
-        err = std::max(err, std::abs(rf - s.fint_[6 * n + 3 * part + i]));
+        err = std::max(err, std::abs(rf - s.state().internal_forces()[6 * n + 3 * part + i]));
         fscale = std::max(fscale, std::abs(a[i]));
       }
     }
@@ -153,29 +158,32 @@ TEST(ShellUnit, InternalEnergyMatchesStrainEnergy) {
   std::vector<double> v(6 * s.num_nodes());
   for (double& x : v) x = u(rng);
   const double dt = 1e-7;
+  test::NodeArrays na = test::nodes_of(s);
   for (int it = 0; it < 10; ++it) {
     for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-      s.vx_[n] = v[6 * n], s.vy_[n] = v[6 * n + 1], s.vz_[n] = v[6 * n + 2];
-      s.wx_[n] = 10 * v[6 * n + 3], s.wy_[n] = 10 * v[6 * n + 4], s.wz_[n] = 10 * v[6 * n + 5];
+      na.vx[n] = v[6 * n], na.vy[n] = v[6 * n + 1], na.vz[n] = v[6 * n + 2];
+      na.wx[n] = 10 * v[6 * n + 3], na.wy[n] = 10 * v[6 * n + 4], na.wz[n] = 10 * v[6 * n + 5];
     }
+    test::put_nodes(s, na);
     s.compute_forces(dt);
-    for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-      s.nx_[n] += dt * s.vx_[n], s.ny_[n] += dt * s.vy_[n], s.nz_[n] += dt * s.vz_[n];
-    }
+    for (std::size_t n = 0; n < s.num_nodes(); ++n)
+      na.x[n] += dt * na.vx[n], na.y[n] += dt * na.vy[n], na.z[n] += dt * na.vz[n];
+    test::put_nodes(s, na);
   }
   double work = 0, strain_energy = 0;
   const double q = E / (1 - nu * nu), G = E / (2 * (1 + nu));
   std::vector<double> z, w;
   gauss_legendre(3, z, w);
   for (std::size_t e = 0; e < s.num_elements(); ++e) {
-    work += s.eint_[e];
+    work += s.state().internal_energy()[e];
     double ue = 0;
     for (int k = 0; k < 3; ++k) {
-      const double* p = &s.pstrain_[3 * (3 * e + k)];
+      const double* p = &s.state().point_strains()[3 * (3 * e + k)];
       const double sxx = q * (p[0] + nu * p[1]), syy = q * (p[1] + nu * p[0]), txy = G * p[2];
       ue += 0.5 * w[k] * 0.5 * h * (sxx * p[0] + syy * p[1] + txy * p[2]);
     }
-    const double g2 = s.gam_[2 * e] * s.gam_[2 * e] + s.gam_[2 * e + 1] * s.gam_[2 * e + 1];
+    const double g2 = s.state().shear_strains()[2 * e] * s.state().shear_strains()[2 * e] +
+                      s.state().shear_strains()[2 * e + 1] * s.state().shear_strains()[2 * e + 1];
     ue += 0.5 * 5.0 / 6.0 * G * h * g2;
     strain_energy += ue * 0.05 * 0.05;
   }
@@ -194,8 +202,8 @@ TEST(ShellUnit, ErodesElementsBelowMinimumStep) {
   ShellOptions opt;
   opt.erosion_min_dt_s = 0.05 / c;
   ShellSolver s(mesh, section(0.001, 2), steel(), opt);
-  EXPECT_EQ(s.eroded_[0], 0);
-  EXPECT_EQ(s.eroded_[1], 1);
+  EXPECT_EQ(s.state().eroded()[0], 0);
+  EXPECT_EQ(s.state().eroded()[1], 1);
   EXPECT_NEAR(s.stable_dt(), opt.dt_safety * 0.1 / c, 1e-15);
 }
 
@@ -205,7 +213,9 @@ TEST(ShellUnit, InplaceSpringsAreNormalToTheEdge) {
   SpringConfig cfg;
   s.add_springs("left", mesh.find_set("edge_xmin")->nodes, cfg);
   // Pull the left edge by a known amount: each spring's force is -k u along x, none along y.
-  for (int n : mesh.find_set("edge_xmin")->nodes) s.nx_[n] -= 1e-5;
+  test::NodeArrays na = test::nodes_of(s);
+  for (int n : mesh.find_set("edge_xmin")->nodes) na.x[n] -= 1e-5;
+  test::put_nodes(s, na);
   s.step();
   const auto r = s.set_reaction("left");
   EXPECT_GT(r[0], 0.0);
@@ -227,7 +237,9 @@ TEST(ShellUnit, FrictionSpringsYieldFromTheClamp) {
   const auto& left = mesh.find_set("edge_xmin")->nodes; // 3 nodes along 0.1 m
   s.add_springs("left", left, cfg);
   // Pull the edge far beyond the stick slip: every spring sits at its yield force.
-  for (int n : left) s.nx_[n] -= 1e-4;
+  test::NodeArrays na = test::nodes_of(s);
+  for (int n : left) na.x[n] -= 1e-4;
+  test::put_nodes(s, na);
   s.step();
   const double per_m = 2 * 0.3 * 1.0e5; // 60 kN per metre of clamped edge
   EXPECT_NEAR(std::abs(s.set_reaction("left")[0]), per_m * 0.1, 1e-9 * per_m);
@@ -259,13 +271,19 @@ TEST(ShellUnit, BitwiseIdenticalForOneAndTwoThreads) {
     return s;
   };
   const ShellSolver a = run(1), b = run(2);
-  ASSERT_EQ(a.nz_.size(), b.nz_.size());
-  EXPECT_EQ(std::memcmp(a.nz_.data(), b.nz_.data(), a.nz_.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(a.nx_.data(), b.nx_.data(), a.nx_.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(a.fint_.data(), b.fint_.data(), a.fint_.size() * sizeof(double)), 0);
+  ASSERT_EQ(a.state().z().size(), b.state().z().size());
+  EXPECT_EQ(std::memcmp(a.state().z().data(), b.state().z().data(),
+                        a.state().z().size() * sizeof(double)),
+            0);
+  EXPECT_EQ(std::memcmp(a.state().x().data(), b.state().x().data(),
+                        a.state().x().size() * sizeof(double)),
+            0);
+  EXPECT_EQ(std::memcmp(a.state().internal_forces().data(), b.state().internal_forces().data(),
+                        a.state().internal_forces().size() * sizeof(double)),
+            0);
   EXPECT_EQ(a.energies().internal, b.energies().internal);
   double dmax = 0;
-  for (double w : a.fabric_state_.wa) dmax = std::max(dmax, w);
+  for (double w : a.state().fabric().wa) dmax = std::max(dmax, w);
   EXPECT_GT(dmax, 0.0); // the load damages the plate: the damage path is covered
 }
 
@@ -314,11 +332,12 @@ TEST(ShellUnit, MovingDecayingPressurePatch) {
   double area = 0;
   for (std::size_t e = 0; e < s.num_elements(); ++e) {
     double x = 0, y = 0;
-    for (int n : s.quads_[e]) x += 0.25 * mesh.x[n], y += 0.25 * mesh.y[n];
+    for (int n : s.quads()[e]) x += 0.25 * mesh.x[n], y += 0.25 * mesh.y[n];
     if ((x - cx) * (x - cx) + y * y <= 0.03 * 0.03) area += 0.01 * 0.01;
   }
   double fz = 0, fx = 0;
-  for (std::size_t n = 0; n < s.num_nodes(); ++n) fz += s.fext_[3 * n + 2], fx += s.fext_[3 * n];
+  for (std::size_t n = 0; n < s.num_nodes(); ++n)
+    fz += s.state().external_forces()[3 * n + 2], fx += s.state().external_forces()[3 * n];
   EXPECT_NEAR(t, 40e-6, 1e-15);
   EXPECT_GT(area, 0.0);
   EXPECT_NEAR(fz, -1e6 * std::exp(-t / 5e-5) * area, 1e-9 * std::abs(fz));
@@ -435,14 +454,17 @@ TEST(ShellUnit, ErosionMeasureMaxIsTheLargestIntactPointStrain) {
   mat.kind = si::shell::MaterialKind::fabric58;
   si::shell::ShellSolver s(m, sec, mat, {});
   EXPECT_EQ(s.erosion_measure_max().first, 0.0);
-  auto& e = s.fabric_state_.eps_eff; // public state (docs/shell.md)
+  ShellSnapshot snap; // the state is read-only; a snapshot is the way to edit it
+  s.save_state(snap);
+  auto& e = snap.state.fabric().eps_eff;
   for (std::size_t p = 0; p < e.size(); ++p) e[p] = 1e-3 * static_cast<double>(p % 7);
   e[2 * 5 + 1] = 0.04; // element 5, second point
   e[2 * 9] = 0.03;     // element 9
+  s.restore_state(snap);
   auto [v, where] = s.erosion_measure_max();
   EXPECT_EQ(v, 0.04);
   EXPECT_EQ(where, 5);
-  s.eroded_[5] = 1;
+  s.erode_element(5);
   std::tie(v, where) = s.erosion_measure_max();
   EXPECT_EQ(v, 0.03);
   EXPECT_EQ(where, 9);

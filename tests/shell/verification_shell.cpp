@@ -69,8 +69,8 @@ TEST(ShellVerification, MembranePatch) {
   EXPECT_LT(worst, 1e-6);
   for (int n : mesh.find_set("interior")->nodes) {
     const double x = mesh.x[n], y = mesh.y[n];
-    EXPECT_NEAR((s.nx_[n] - x) / kScale, 1e-3 * (x + y / 2), 1e-6 * 1e-3 * 0.24);
-    EXPECT_NEAR((s.ny_[n] - y) / kScale, 1e-3 * (y + x / 2), 1e-6 * 1e-3 * 0.24);
+    EXPECT_NEAR((s.state().x()[n] - x) / kScale, 1e-3 * (x + y / 2), 1e-6 * 1e-3 * 0.24);
+    EXPECT_NEAR((s.state().y()[n] - y) / kScale, 1e-3 * (y + x / 2), 1e-6 * 1e-3 * 0.24);
   }
 }
 
@@ -120,16 +120,17 @@ PlateRun clamped_plate_frequency(int n, double periods) {
   ShellMesh mesh = structured_rectangle(0, 0, a, a, n, n);
   ShellSolver s(mesh, section(h, 2), iso(E, nu, rho), {});
   s.fix("edges", mesh.find_set("edge_all")->nodes, dof_all);
-  std::vector<double> vx(s.num_nodes(), 0.0), vy = vx, vz = vx;
+  std::vector<double> vx(s.num_nodes(), 0.0), vy = vx, vz = vx, wx = vx, wy = vx, wz = vx;
   const double k = std::numbers::pi / a;
   for (std::size_t i = 0; i < s.num_nodes(); ++i) {
     const double sx = std::sin(k * mesh.x[i]), sy = std::sin(k * mesh.y[i]);
     const double cx = std::cos(k * mesh.x[i]), cy = std::cos(k * mesh.y[i]);
     vz[i] = 1e-3 * sx * sx * sy * sy;
-    s.wx_[i] = 1e-3 * sx * sx * 2 * k * sy * cy; // rotation rates of the same field
-    s.wy_[i] = -1e-3 * 2 * k * sx * cx * sy * sy;
+    wx[i] = 1e-3 * sx * sx * 2 * k * sy * cy; // rotation rates of the same field
+    wy[i] = -1e-3 * 2 * k * sx * cx * sy * sy;
   }
   s.set_velocity(vx, vy, vz);
+  s.set_angular_velocity(wx, wy, wz);
   const double D = E * h * h * h / (12 * (1 - nu * nu));
   const double omega_ref = 35.99 / (a * a) * std::sqrt(D / (rho * h));
   const double t_end = periods * 2 * std::numbers::pi / omega_ref;
@@ -142,7 +143,8 @@ PlateRun clamped_plate_frequency(int n, double periods) {
     // Mass-weighted projection on the initial shape: higher modes, nearly M-orthogonal to it,
     // barely show, so the zero crossings are those of the first mode.
     double q = 0;
-    for (std::size_t i = 0; i < s.num_nodes(); ++i) q += s.mass_[i] * vz[i] * (s.nz_[i] - s.z0_[i]);
+    for (std::size_t i = 0; i < s.num_nodes(); ++i)
+      q += s.mass()[i] * vz[i] * (s.state().z()[i] - s.initial_z()[i]);
     w.push_back(q);
     if (s.cycle() % 50 == 0) drift = std::max(drift, std::abs(s.energies().error()) / e0);
   }
@@ -211,11 +213,11 @@ TEST(ShellVerification, ScordelisLoRoof) {
     double last = 0;
     for (int block = 0; block < 400; ++block) {
       for (int i = 0; i < 500; ++i) s.step();
-      const double w = -(s.nz_[tip] - s.z0_[tip]) * 1e3;
+      const double w = -(s.state().z()[tip] - s.initial_z()[tip]) * 1e3;
       if (block > 4 && std::abs(w - last) < 1e-6 * std::abs(w)) break;
       last = w;
     }
-    const double w = -(s.nz_[tip] - s.z0_[tip]) * 1e3;
+    const double w = -(s.state().z()[tip] - s.initial_z()[tip]) * 1e3;
     std::printf("[Scordelis-Lo %dx%d] w = %.5f (ref 0.3024, error %.2f %%), cycles %lld\n", n, n, w,
                 100 * (w / 0.3024 - 1), s.cycle());
     expect_hourglass_small(s, "Scordelis-Lo");
@@ -270,11 +272,12 @@ TEST(ShellVerification, CurvedTubeBendsAsABeam) {
     double last = 0;
     for (int block = 0; block < 200; ++block) {
       for (int i = 0; i < 500; ++i) s.step();
-      const double d = -(s.nz_[top] - s.z0_[top]);
+      const double d = -(s.state().z()[top] - s.initial_z()[top]);
       if (block > 3 && std::abs(d - last) < 1e-6 * std::abs(d)) break;
       last = d;
     }
-    const double d = -0.5 * (s.nz_[top] - s.z0_[top] + s.nz_[bot] - s.z0_[bot]);
+    const double d =
+        -0.5 * (s.state().z()[top] - s.initial_z()[top] + s.state().z()[bot] - s.initial_z()[bot]);
     const double err = std::abs(d / ref - 1);
     std::printf("[tube %dx%d] deflection %.5e (beam %.5e, error %.2f %%), cycles %lld\n", n,
                 5 * n / 3, d, ref, 100 * err, s.cycle());
@@ -341,14 +344,15 @@ TEST(ShellVerification, EdgeSpringsSlipAtTheYieldForce) {
     s.step();
     const auto r = s.set_reaction("left_springs");
     fmax_node = std::max(fmax_node, std::abs(r[0]));
-    const double u_left = s.nx_[left[1]] - s.x0_[left[1]];
+    const double u_left = s.state().x()[left[1]] - s.initial_x()[left[1]];
     if (u_left > 2 * cfg.yield_force_N / cfg.stiffness_N_m) slipped_at_yield = true;
     ASSERT_LE(std::abs(r[0]), 3 * cfg.yield_force_N * (1 + 1e-12));
   }
   const auto r = s.set_reaction("left_springs");
   const auto pull = s.set_reaction("pull");
   std::printf("[springs] left reaction %.3f N (3 Fy = %.1f), pull reaction %.3f N, slip %.3e m\n",
-              r[0], 3 * cfg.yield_force_N, pull[0], s.nx_[left[1]] - s.x0_[left[1]]);
+              r[0], 3 * cfg.yield_force_N, pull[0],
+              s.state().x()[left[1]] - s.initial_x()[left[1]]);
   EXPECT_TRUE(slipped_at_yield);
   EXPECT_NEAR(r[0], -3 * cfg.yield_force_N, 1e-9 * cfg.yield_force_N);
   EXPECT_NEAR(pull[0], 3 * cfg.yield_force_N, 0.05 * cfg.yield_force_N);
@@ -376,7 +380,7 @@ TEST(ShellVerification, ErosionRemovesFailedElements) {
     s.step();
     if (s.eroded_count() > 0) {
       const int right = mesh.find_set("edge_xmax")->nodes.front();
-      strain_at_erosion = (s.nx_[right] - s.x0_[right]) / lx;
+      strain_at_erosion = (s.state().x()[right] - s.initial_x()[right]) / lx;
     }
   }
   ASSERT_GT(s.eroded_count(), 0u);
@@ -389,8 +393,9 @@ TEST(ShellVerification, ErosionRemovesFailedElements) {
   EXPECT_NEAR(strain_at_erosion, expected, 0.03 * expected);
   EXPECT_GT(e.eroded, 0.0);
   for (std::size_t el = 0; el < s.num_elements(); ++el) {
-    if (!s.eroded_[el]) continue;
-    for (int k = 0; k < 24; ++k) EXPECT_EQ(s.efor_[24 * el + k], 0.0); // out of the force pass
+    if (!s.state().eroded()[el]) continue;
+    for (int k = 0; k < 24; ++k)
+      EXPECT_EQ(s.state().element_forces()[24 * el + k], 0.0); // out of the force pass
   }
   EXPECT_LT(std::abs(e.error()), 0.02 * e.external_work);
   ShellFrame f;
