@@ -142,10 +142,10 @@ PenaltyCoupling::PenaltyCoupling(const shell::ShellSolver& shell, const euler::E
         parea_.push_back(a);
       }
   }
-  pd_.assign(np, 0.0);
-  pside_.assign(np, 0);
-  js_.assign(3 * shell.num_nodes(), 0.0);
-  fext_added_.assign(3 * shell.num_nodes(), 0.0);
+  st_.pd.assign(np, 0.0);
+  st_.pside.assign(np, 0);
+  st_.js.assign(3 * shell.num_nodes(), 0.0);
+  st_.fext_added.assign(3 * shell.num_nodes(), 0.0);
   du_.assign(3 * euler.num_nodes(), 0.0);
   touched_flag_.assign(euler.num_nodes(), 0);
 }
@@ -161,9 +161,9 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
   // Nodes this light are zeroed by the Euler solver (round-off debris): they get no impulse.
   const double light = 1e-8 * rho0_ * v0;
 
-  active_ = 0;
-  max_d_ = 0;
-  last_force_ = {0, 0, 0};
+  st_.active = 0;
+  st_.max_d = 0;
+  st_.last_force = {0, 0, 0};
   touched_.clear();
   const std::size_t np = pe_.size();
   const auto eroded = shell.state().eroded();
@@ -173,7 +173,7 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
   for (std::size_t p = 0; p < np; ++p) {
     const std::size_t e = pe_[p];
     if (eroded[e]) { // eroded elements do not couple
-      pd_[p] = 0, pside_[p] = 0;
+      st_.pd[p] = 0, st_.pside[p] = 0;
       continue;
     }
     const auto& q = quads[e];
@@ -186,7 +186,7 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     const int ci = static_cast<int>(std::floor(gx)), cj = static_cast<int>(std::floor(gy)),
               ck = static_cast<int>(std::floor(gz));
     if (ci < 0 || cj < 0 || ck < 0 || ci >= nx || cj >= ny || ck >= nz) {
-      pd_[p] = 0;
+      st_.pd[p] = 0;
       continue;
     }
     // Gelatin on either face: the cells half a cell away along +-n.
@@ -199,12 +199,12 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     // thin the film gets, until the gelatin separates (d <= 0). The wet side is fixed by the
     // first contact and kept: a film thinned below the threshold and swept by the rebounding
     // shell would otherwise pass through and be held on the wrong side.
-    if (pside_[p] == 0) {
+    if (st_.pside[p] == 0) {
       if (std::max(vfp, vfm) < thr) continue;
-      pside_[p] = vfp >= vfm ? 1 : -1;
+      st_.pside[p] = vfp >= vfm ? 1 : -1;
     }
-    const double s = pside_[p];
-    if (pd_[p] == 0 && (s > 0 ? vfp : vfm) < thr) continue;
+    const double s = st_.pside[p];
+    if (st_.pd[p] == 0 && (s > 0 ? vfp : vfm) < thr) continue;
     const double m[3] = {s * nn[0], s * nn[1], s * nn[2]}; // towards the fluid
 
     Stencil st = stencil(euler, ci, cj, ck, gx - ci, gy - cj, gz - ck, light);
@@ -213,25 +213,25 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     const double M = st.M;
     double* uf = st.uf;
     if (!(M > 0)) { // no gelatin left at the point
-      pd_[p] = 0;
+      st_.pd[p] = 0;
       continue;
     }
     for (int k = 0; k < 3; ++k) uf[k] /= M;
     // Approach rate: fluid velocity relative to the shell, into the shell (against m).
     const double rate = -((uf[0] - vp[0]) * m[0] + (uf[1] - vp[1]) * m[1] + (uf[2] - vp[2]) * m[2]);
-    pd_[p] += rate * dt;
-    if (pd_[p] <= 0) { // separated
-      pd_[p] = 0;
+    st_.pd[p] += rate * dt;
+    if (st_.pd[p] <= 0) { // separated
+      st_.pd[p] = 0;
       continue;
     }
-    ++active_;
-    max_d_ = std::max(max_d_, pd_[p]);
+    ++st_.active;
+    st_.max_d = std::max(st_.max_d, st_.pd[p]);
     const double A = parea_[p];
     const double nc = std::max(1.0, h_ * h_ / A); // points per cell face
     double k = k0_ * A;
     if (dt > 0) k = std::min(k, opt_.stability_factor * M / (dt * dt * nc));
     const double cdamp = 2.0 * opt_.damping_ratio * std::sqrt(k * M / nc);
-    const double F = k * pd_[p] + cdamp * rate;
+    const double F = k * st_.pd[p] + cdamp * rate;
     if (!(F > 0)) continue;                                            // no adhesion
     const double J[3] = {F * dt * m[0], F * dt * m[1], F * dt * m[2]}; // impulse on the fluid
     for (int c = 0; c < 8; ++c) {
@@ -243,9 +243,9 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     }
     for (int a = 0; a < 4; ++a) {
       const int n = q[a];
-      for (int k2 = 0; k2 < 3; ++k2) js_[3 * n + k2] -= N[a] * J[k2];
+      for (int k2 = 0; k2 < 3; ++k2) st_.js[3 * n + k2] -= N[a] * J[k2];
     }
-    for (int k2 = 0; k2 < 3; ++k2) last_force_[k2] -= J[k2] / dt;
+    for (int k2 = 0; k2 < 3; ++k2) st_.last_force[k2] -= J[k2] / dt;
   }
 
   apply_fluid_increments(euler);
@@ -260,10 +260,10 @@ void PenaltyCoupling::apply_fluid_increments(euler::EulerSolver& euler) {
     const double u[3] = {ux[n], uy[n], uz[n]};
     const double un[3] = {u[0] + du_[3 * n], u[1] + du_[3 * n + 1], u[2] + du_[3 * n + 2]};
     const double mn = nmass[n];
-    totals_.work_on_fluid_J +=
+    st_.totals.work_on_fluid_J +=
         0.5 * mn *
         (un[0] * un[0] + un[1] * un[1] + un[2] * un[2] - u[0] * u[0] - u[1] * u[1] - u[2] * u[2]);
-    for (int k = 0; k < 3; ++k) totals_.impulse_on_fluid_N_s[k] += mn * du_[3 * n + k];
+    for (int k = 0; k < 3; ++k) st_.totals.impulse_on_fluid_N_s[k] += mn * du_[3 * n + k];
     euler.set_node_velocity(n, un[0], un[1], un[2]);
     du_[3 * n] = du_[3 * n + 1] = du_[3 * n + 2] = 0;
     touched_flag_[n] = 0;
@@ -272,26 +272,26 @@ void PenaltyCoupling::apply_fluid_increments(euler::EulerSolver& euler) {
 
 std::array<double, 3> PenaltyCoupling::pending_impulse() const {
   std::array<double, 3> s{0, 0, 0};
-  for (std::size_t n = 0; n < js_.size() / 3; ++n)
-    for (int k = 0; k < 3; ++k) s[k] += js_[3 * n + k];
+  for (std::size_t n = 0; n < st_.js.size() / 3; ++n)
+    for (int k = 0; k < 3; ++k) s[k] += st_.js[3 * n + k];
   return s;
 }
 
 void PenaltyCoupling::hand_over(shell::ShellSolver& shell, double dta) {
   if (!(dta > 0)) throw SolverError("coupling: non-positive shell step in hand_over");
-  handed_ = {0, 0, 0};
+  st_.handed = {0, 0, 0};
   const std::size_t nn = shell.num_nodes();
   for (std::size_t n = 0; n < nn; ++n)
     for (int k = 0; k < 3; ++k) {
-      const double j = js_[3 * n + k];
+      const double j = st_.js[3 * n + k];
       const double f = j / dta;
-      fext_added_[3 * n + k] = f;
-      handed_[k] += j;
-      totals_.impulse_on_shell_N_s[k] += j;
-      js_[3 * n + k] = 0;
+      st_.fext_added[3 * n + k] = f;
+      st_.handed[k] += j;
+      st_.totals.impulse_on_shell_N_s[k] += j;
+      st_.js[3 * n + k] = 0;
     }
-  shell.add_external_forces(fext_added_);
-  last_dta_ = dta;
+  shell.add_external_forces(st_.fext_added);
+  st_.last_dta = dta;
 }
 
 void PenaltyCoupling::account_shell_work(const shell::ShellSolver& shell,
@@ -302,29 +302,25 @@ void PenaltyCoupling::account_shell_work(const shell::ShellSolver& shell,
   const auto vx = shell.state().vx(), vy = shell.state().vy(), vz = shell.state().vz();
   double w = 0;
   for (std::size_t n = 0; n < nn; ++n) {
-    const double* f = &fext_added_[3 * n];
+    const double* f = &st_.fext_added[3 * n];
     if (f[0] == 0 && f[1] == 0 && f[2] == 0) continue;
-    w += 0.5 * last_dta_ *
+    w += 0.5 * st_.last_dta *
          (f[0] * (vx_before[n] + vx[n]) + f[1] * (vy_before[n] + vy[n]) +
           f[2] * (vz_before[n] + vz[n]));
   }
-  totals_.work_on_shell_J += w;
-  std::fill(fext_added_.begin(), fext_added_.end(), 0.0);
-  handed_ = {0, 0, 0};
+  st_.totals.work_on_shell_J += w;
+  std::fill(st_.fext_added.begin(), st_.fext_added.end(), 0.0);
+  st_.handed = {0, 0, 0};
 }
 
 void PenaltyCoupling::save_state(CouplingSnapshot& snap) const {
-  snap.pd = pd_, snap.js = js_, snap.fext_added = fext_added_, snap.pside = pside_;
-  snap.handed = handed_, snap.last_force = last_force_, snap.totals = totals_;
-  snap.active = active_, snap.max_d = max_d_, snap.last_dta = last_dta_;
+  snap.state = st_;
 }
 
 void PenaltyCoupling::restore_state(const CouplingSnapshot& snap) {
-  if (snap.pd.size() != pd_.size() || snap.js.size() != js_.size())
+  if (snap.state.pd.size() != st_.pd.size() || snap.state.js.size() != st_.js.size())
     throw std::invalid_argument("PenaltyCoupling::restore_state: snapshot of another model");
-  pd_ = snap.pd, js_ = snap.js, fext_added_ = snap.fext_added, pside_ = snap.pside;
-  handed_ = snap.handed, last_force_ = snap.last_force, totals_ = snap.totals;
-  active_ = snap.active, max_d_ = snap.max_d, last_dta_ = snap.last_dta;
+  st_ = snap.state;
   // The per-call scratch is empty between calls; a call that threw may have left some.
   for (std::size_t n : touched_)
     du_[3 * n] = du_[3 * n + 1] = du_[3 * n + 2] = 0, touched_flag_[n] = 0;

@@ -61,15 +61,21 @@ struct CouplingTotals {
   double energy_J() const { return -(work_on_fluid_J + work_on_shell_J); }
 };
 
-/// The evolving state of a PenaltyCoupling (save_state / restore_state): per-point penetration
-/// and wet side, the shell impulse kept and handed over, the totals and last-call diagnostics.
-struct CouplingSnapshot {
-  std::vector<double> pd, js, fext_added;
-  std::vector<std::int8_t> pside;
+/// The evolving state of a PenaltyCoupling, one block (save_state / restore_state).
+struct CouplingState {
+  std::vector<double> pd;         ///< per point: accumulated penetration, m
+  std::vector<std::int8_t> pside; ///< per point: wet side, +1 along the normal, -1 against, 0 none
+  std::vector<double> js;         ///< 3 per shell node: impulse kept until hand_over, N s
+  std::vector<double> fext_added; ///< 3 per shell node: force added by the last hand_over, N
   std::array<double, 3> handed{0, 0, 0}, last_force{0, 0, 0};
   CouplingTotals totals;
-  std::size_t active = 0;
-  double max_d = 0, last_dta = 0;
+  std::size_t active = 0;         ///< active points at the last call
+  double max_d = 0, last_dta = 0; ///< largest penetration of the last call; last hand_over step
+};
+
+/// A saved CouplingState (PenaltyCoupling::save_state / restore_state).
+struct CouplingSnapshot {
+  CouplingState state;
 };
 
 class PenaltyCoupling {
@@ -96,15 +102,15 @@ public:
   /// Impulse kept for the shell and not yet handed over (momentum in transit), N s.
   std::array<double, 3> pending_impulse() const;
   /// Impulse handed over and not yet taken by a shell step.
-  const std::array<double, 3>& in_fext_impulse() const { return handed_; }
-  const CouplingTotals& totals() const { return totals_; }
+  const std::array<double, 3>& in_fext_impulse() const { return st_.handed; }
+  const CouplingTotals& totals() const { return st_.totals; }
   /// Force on the shell of the last couple() call (sum over the points), N.
-  const std::array<double, 3>& last_force() const { return last_force_; }
+  const std::array<double, 3>& last_force() const { return st_.last_force; }
   std::size_t num_points() const { return pe_.size(); }
-  std::size_t active_points() const { return active_; }
+  std::size_t active_points() const { return st_.active; }
   int points_per_edge() const { return npe_; }
   /// Largest penetration among active points at the last call, m.
-  double max_penetration() const { return max_d_; }
+  double max_penetration() const { return st_.max_d; }
   double stiffness_N_m() const { return k0_; }
 
   /// Copies the evolving state into `snap` (storage reused); restore_state puts it back, so
@@ -124,18 +130,10 @@ private:
   std::vector<std::uint32_t> pe_;  ///< element
   std::vector<double> pxi_, peta_; ///< parametric position in [-1, 1]^2
   std::vector<double> parea_;      ///< area, m^2 (initial configuration)
-  std::vector<double> pd_;         ///< accumulated penetration, m
-  std::vector<std::int8_t> pside_; ///< fluid side: +1 along the element normal, -1 against, 0 none
-  // shell impulse per node (3 per node), kept until hand_over
-  std::vector<double> js_;
-  std::vector<double> fext_added_; ///< 3 per node: force put into fext_ by the last hand_over
   std::vector<double> du_;         ///< 3 per Euler node: velocity increments of one call
   std::vector<std::size_t> touched_;
   std::vector<std::uint8_t> touched_flag_;
-  std::array<double, 3> handed_{0, 0, 0}, last_force_{0, 0, 0};
-  CouplingTotals totals_;
-  std::size_t active_ = 0;
-  double max_d_ = 0, last_dta_ = 0;
+  CouplingState st_; ///< everything that evolves
 };
 
 /// Advances an Euler solver and a shell solver together. One cycle: shell step (taking the

@@ -32,6 +32,116 @@ double pressure_at(const PressureLoad& p, double t, const double* xc) {
   return f;
 }
 
+/// An element's nodes in its co-rotational frame (pass 1).
+struct Local {
+  double X[4][3], xc[3];     // global node positions, centroid
+  double xl[4], yl[4];       // in-plane node coordinates
+  double vl[4][3], wl[4][3]; // nodal velocities and angular velocities, local
+  double lmax2;              // longest edge squared, m^2
+};
+
+/// Gathers element e's nodes, builds its frame (e1 along the mean s1 side, e3 from the
+/// diagonals) into `s` and its local kinematics into `L`.
+void element_frame(const ElementViews& ev, std::size_t e, ElemScratch& s, Local& L) {
+  const auto& q = ev.quads[e];
+  double(&X)[4][3] = L.X;
+  double V[4][3], W[4][3];
+  for (int i = 0; i < 4; ++i) {
+    const int n = q[i];
+    X[i][0] = ev.x[n], X[i][1] = ev.y[n], X[i][2] = ev.z[n];
+    V[i][0] = ev.vx[n], V[i][1] = ev.vy[n], V[i][2] = ev.vz[n];
+    W[i][0] = ev.wx[n], W[i][1] = ev.wy[n], W[i][2] = ev.wz[n];
+    for (int k = 0; k < 3; ++k) s.v[i][k] = V[i][k], s.v[i][3 + k] = W[i][k];
+  }
+  double r31[3], r42[3], s1[3];
+  double* xc = L.xc;
+  for (int k = 0; k < 3; ++k) {
+    r31[k] = X[2][k] - X[0][k];
+    r42[k] = X[3][k] - X[1][k];
+    s1[k] = X[1][k] - X[0][k] + X[2][k] - X[3][k];
+    xc[k] = 0.25 * (X[0][k] + X[1][k] + X[2][k] + X[3][k]);
+  }
+  cross(r31, r42, s.e3);
+  const double nn = std::sqrt(dot3(s.e3, s.e3));
+  s.area_true = 0.5 * nn;
+  for (double& v : s.e3) v /= nn;
+  const double s13 = dot3(s1, s.e3);
+  for (int k = 0; k < 3; ++k) s.e1[k] = s1[k] - s13 * s.e3[k];
+  const double l1 = std::sqrt(dot3(s.e1, s.e1));
+  for (double& v : s.e1) v /= l1;
+  cross(s.e3, s.e1, s.e2);
+  double lmax2 = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const double d[3] = {X[i][0] - xc[0], X[i][1] - xc[1], X[i][2] - xc[2]};
+    L.xl[i] = dot3(s.e1, d);
+    L.yl[i] = dot3(s.e2, d);
+    L.vl[i][0] = dot3(s.e1, V[i]), L.vl[i][1] = dot3(s.e2, V[i]), L.vl[i][2] = dot3(s.e3, V[i]);
+    L.wl[i][0] = dot3(s.e1, W[i]), L.wl[i][1] = dot3(s.e2, W[i]), L.wl[i][2] = dot3(s.e3, W[i]);
+    const int j = (i + 1) & 3;
+    const double ex = X[j][0] - X[i][0], ey = X[j][1] - X[i][1], ez = X[j][2] - X[i][2];
+    lmax2 = std::max(lmax2, ex * ex + ey * ey + ez * ez);
+  }
+  L.lmax2 = lmax2;
+}
+
+/// Hourglass (Flanagan-Belytschko shape vector, stiffness form; docs/shell.md): updates the
+/// generalised forces Q (5) and returns the energy increment. On a warped element a rigid
+/// rotation about e1/e2 moves the off-plane nodes in-plane; that part (rotation from the w
+/// gradient times the warp offset) is removed first. The w rate is taken against the rotations
+/// so that constant-curvature fields do not load it.
+double hourglass_update(const ElementConstants& c, ElemScratch& s, const Local& L, double hx,
+                        double hy, double dt, double* Q) {
+  double wr1 = 0.0, wr2 = 0.0;
+  for (int i = 0; i < 4; ++i) wr1 += s.b2[i] * L.vl[i][2], wr2 -= s.b1[i] * L.vl[i][2];
+  double qd[5] = {0, 0, 0, 0, 0}, bb = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    s.g[i] = kHg[i] - hx * s.b1[i] - hy * s.b2[i];
+    const double d[3] = {L.X[i][0] - L.xc[0], L.X[i][1] - L.xc[1], L.X[i][2] - L.xc[2]};
+    const double zl = dot3(s.e3, d);
+    qd[0] += s.g[i] * (L.vl[i][0] - wr2 * zl);
+    qd[1] += s.g[i] * (L.vl[i][1] + wr1 * zl);
+    qd[2] += s.g[i] * (L.vl[i][2] - 0.5 * (L.yl[i] * L.wl[i][0] - L.xl[i] * L.wl[i][1]));
+    s.xl[i] = L.xl[i], s.yl[i] = L.yl[i];
+    qd[3] += s.g[i] * L.wl[i][0];
+    qd[4] += s.g[i] * L.wl[i][1];
+    bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
+  }
+  const double cst[5] = {c.cm_fac * s.area * bb, c.cm_fac * s.area * bb, c.cw_fac * s.area * bb,
+                         c.cb_fac * s.area * bb, c.cb_fac * s.area * bb};
+  double de = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    const double qn = Q[k] + cst[k] * qd[k] * dt;
+    de += 0.5 * (Q[k] + qn) * qd[k] * dt;
+    Q[k] = qn;
+  }
+  return de;
+}
+
+/// Pressure loads of element e at time t: its nodal forces (a quarter of the load each) and their
+/// work over the step (trapezoid of the old and new forces times the step's velocities).
+void element_pressure(const ElementViews& ev, std::size_t e, const ElemScratch& s, double t,
+                      double dt) {
+  const auto& qn = ev.quads[e];
+  double xc[3] = {0, 0, 0};
+  for (int i = 0; i < 4; ++i)
+    xc[0] += 0.25 * ev.x[qn[i]], xc[1] += 0.25 * ev.y[qn[i]], xc[2] += 0.25 * ev.z[qn[i]];
+  double fn[3] = {0, 0, 0};
+  for (const auto& pl : ev.pressures) {
+    const double p = pressure_at(pl, t, xc) * 0.25 * s.area_true;
+    for (int k = 0; k < 3; ++k) fn[k] += pl.follower ? -p * s.e3[k] : p * pl.direction[k];
+  }
+  double* fe = &ev.eext[12 * e];
+  double w = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const double* v = s.v[i];
+    for (int k = 0; k < 3; ++k) {
+      w += 0.5 * dt * (fe[3 * i + k] + fn[k]) * v[k];
+      fe[3 * i + k] = fn[k];
+    }
+  }
+  ev.wext[e] += w;
+}
+
 } // namespace
 
 /// Elastic orthotropic plane stress in material axes; erosion by effective strain.
@@ -61,7 +171,7 @@ void element_strains(const ElementConstants& c, const ElementViews& views, std::
                      long long& bad_io) {
   const ElementViews ev = views; // a local copy: the spans stay in registers across the stores
   const int npt = c.npt;
-  const double hw = c.hw, cm_fac = c.cm_fac, cb_fac = c.cb_fac, cw_fac = c.cw_fac;
+  const double hw = c.hw;
   double *m11 = pts.m11, *m22 = pts.m22, *m12 = pts.m12, *c2t = pts.c2t, *s2t = pts.s2t;
   long long bad = bad_io;
   for (std::size_t e = e0; e < e1; ++e) {
@@ -74,43 +184,12 @@ void element_strains(const ElementConstants& c, const ElementViews& views, std::
       continue;
     }
     ElemScratch& s = es[l];
-    const auto& q = ev.quads[e];
-    double X[4][3], V[4][3], W[4][3];
-    for (int i = 0; i < 4; ++i) {
-      const int n = q[i];
-      X[i][0] = ev.x[n], X[i][1] = ev.y[n], X[i][2] = ev.z[n];
-      V[i][0] = ev.vx[n], V[i][1] = ev.vy[n], V[i][2] = ev.vz[n];
-      W[i][0] = ev.wx[n], W[i][1] = ev.wy[n], W[i][2] = ev.wz[n];
-      for (int k = 0; k < 3; ++k) s.v[i][k] = V[i][k], s.v[i][3 + k] = W[i][k];
-    }
-    double r31[3], r42[3], s1[3], xc[3];
-    for (int k = 0; k < 3; ++k) {
-      r31[k] = X[2][k] - X[0][k];
-      r42[k] = X[3][k] - X[1][k];
-      s1[k] = X[1][k] - X[0][k] + X[2][k] - X[3][k];
-      xc[k] = 0.25 * (X[0][k] + X[1][k] + X[2][k] + X[3][k]);
-    }
-    cross(r31, r42, s.e3);
-    const double nn = std::sqrt(dot3(s.e3, s.e3));
-    s.area_true = 0.5 * nn;
-    for (double& v : s.e3) v /= nn;
-    const double s13 = dot3(s1, s.e3);
-    for (int k = 0; k < 3; ++k) s.e1[k] = s1[k] - s13 * s.e3[k];
-    const double l1 = std::sqrt(dot3(s.e1, s.e1));
-    for (double& v : s.e1) v /= l1;
-    cross(s.e3, s.e1, s.e2);
-    double xl[4], yl[4], vl[4][3], wl[4][3];
-    double lmax2 = 0.0;
-    for (int i = 0; i < 4; ++i) {
-      const double d[3] = {X[i][0] - xc[0], X[i][1] - xc[1], X[i][2] - xc[2]};
-      xl[i] = dot3(s.e1, d);
-      yl[i] = dot3(s.e2, d);
-      vl[i][0] = dot3(s.e1, V[i]), vl[i][1] = dot3(s.e2, V[i]), vl[i][2] = dot3(s.e3, V[i]);
-      wl[i][0] = dot3(s.e1, W[i]), wl[i][1] = dot3(s.e2, W[i]), wl[i][2] = dot3(s.e3, W[i]);
-      const int j = (i + 1) & 3;
-      const double ex = X[j][0] - X[i][0], ey = X[j][1] - X[i][1], ez = X[j][2] - X[i][2];
-      lmax2 = std::max(lmax2, ex * ex + ey * ey + ez * ez);
-    }
+    Local L;
+    element_frame(ev, e, s, L);
+    const double *xl = L.xl, *yl = L.yl;
+    const double(&vl)[4][3] = L.vl;
+    const double(&wl)[4][3] = L.wl;
+    const double lmax2 = L.lmax2;
     const double a2 = (xl[2] - xl[0]) * (yl[3] - yl[1]) - (xl[3] - xl[1]) * (yl[2] - yl[0]);
     if (!(a2 > 0.0) || !std::isfinite(a2)) {
       bad = std::max(bad, static_cast<long long>(e));
@@ -146,35 +225,7 @@ void element_strains(const ElementConstants& c, const ElementViews& views, std::
     ev.gam[2 * e] += gxz * dt;
     ev.gam[2 * e + 1] += gyz * dt;
 
-    // Hourglass (Flanagan-Belytschko shape vector, stiffness form; docs/shell.md). On a
-    // warped element a rigid rotation about e1/e2 moves the off-plane nodes in-plane; that
-    // part (rotation from the w gradient times the warp offset) is removed first. The w rate
-    // is taken against the rotations so that constant-curvature fields do not load it.
-    double wr1 = 0.0, wr2 = 0.0;
-    for (int i = 0; i < 4; ++i) wr1 += s.b2[i] * vl[i][2], wr2 -= s.b1[i] * vl[i][2];
-    double qd[5] = {0, 0, 0, 0, 0}, bb = 0.0;
-    for (int i = 0; i < 4; ++i) {
-      s.g[i] = kHg[i] - hx * s.b1[i] - hy * s.b2[i];
-      const double d[3] = {X[i][0] - xc[0], X[i][1] - xc[1], X[i][2] - xc[2]};
-      const double zl = dot3(s.e3, d);
-      qd[0] += s.g[i] * (vl[i][0] - wr2 * zl);
-      qd[1] += s.g[i] * (vl[i][1] + wr1 * zl);
-      qd[2] += s.g[i] * (vl[i][2] - 0.5 * (yl[i] * wl[i][0] - xl[i] * wl[i][1]));
-      s.xl[i] = xl[i], s.yl[i] = yl[i];
-      qd[3] += s.g[i] * wl[i][0];
-      qd[4] += s.g[i] * wl[i][1];
-      bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
-    }
-    const double cst[5] = {cm_fac * s.area * bb, cm_fac * s.area * bb, cw_fac * s.area * bb,
-                           cb_fac * s.area * bb, cb_fac * s.area * bb};
-    double* Q = &ev.hgq[5 * e];
-    double de = 0.0;
-    for (int k = 0; k < 5; ++k) {
-      const double qn = Q[k] + cst[k] * qd[k] * dt;
-      de += 0.5 * (Q[k] + qn) * qd[k] * dt;
-      Q[k] = qn;
-    }
-    s.dehg = de;
+    s.dehg = hourglass_update(c, s, L, hx, hy, dt, &ev.hgq[5 * e]);
 
     // Points: total strain in the element frame, then in the layer's material axes.
     const double cf = ev.cos2f[e], sf = ev.sin2f[e];
@@ -242,7 +293,6 @@ void element_forces(const ElementConstants& c, const ElementViews& views, std::s
 
     const double A = s.area;
     const double* Q = &ev.hgq[5 * e];
-    const auto& qn = ev.quads[e];
     double* fo = &ev.efor[24 * e];
     double pold = 0.0, pnew = 0.0;
     for (int i = 0; i < 4; ++i) {
@@ -270,26 +320,7 @@ void element_forces(const ElementConstants& c, const ElementViews& views, std::s
     ev.ehg[e] += s.dehg;
     ev.eint[e] += de - s.dehg;
 
-    if (loads) {
-      double xc[3] = {0, 0, 0};
-      for (int i = 0; i < 4; ++i)
-        xc[0] += 0.25 * ev.x[qn[i]], xc[1] += 0.25 * ev.y[qn[i]], xc[2] += 0.25 * ev.z[qn[i]];
-      double fn[3] = {0, 0, 0};
-      for (const auto& pl : ev.pressures) {
-        const double p = pressure_at(pl, t, xc) * 0.25 * s.area_true;
-        for (int k = 0; k < 3; ++k) fn[k] += pl.follower ? -p * s.e3[k] : p * pl.direction[k];
-      }
-      double* fe = &ev.eext[12 * e];
-      double w = 0.0;
-      for (int i = 0; i < 4; ++i) {
-        const double* v = s.v[i];
-        for (int k = 0; k < 3; ++k) {
-          w += 0.5 * dt * (fe[3 * i + k] + fn[k]) * v[k];
-          fe[3 * i + k] = fn[k];
-        }
-      }
-      ev.wext[e] += w;
-    }
+    if (loads) element_pressure(ev, e, s, t, dt);
 
     const double dte = s.area / (s.lmax * c.wave_speed);
     ev.dte[e] = dte;

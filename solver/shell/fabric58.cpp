@@ -342,19 +342,14 @@ void fabric58_update(const Fabric58Model& model, Fabric58State& state, std::size
   const double floor_s = md.shear_floor;
   const bool two_part = md.shear_two_part;
 
-  double* wa = state.wa.data() + first;
-  double* wb = state.wb.data() + first;
-  double* ws = state.ws.data() + first;
-  double* wat = state.wa_t.data() + first;
-  double* wac = state.wa_c.data() + first;
-  double* wbt = state.wb_t.data() + first;
-  double* wbc = state.wb_c.data() + first;
-  double* kat = state.ka_t.data() + first;
-  double* kac = state.ka_c.data() + first;
-  double* kbt = state.kb_t.data() + first;
-  double* kbc = state.kb_c.data() + first;
-  double* ks = state.ks.data() + first;
-  double* eeff = state.eps_eff.data() + first;
+  const auto here = [first](std::vector<double>& v) { return v.data() + first; };
+  double *wa = here(state.wa), *wb = here(state.wb), *ws = here(state.ws),
+         *eeff = here(state.eps_eff);
+  double *wat = here(state.wa_t), *wac = here(state.wa_c), *wbt = here(state.wb_t),
+         *wbc = here(state.wb_c);
+  double *kat = here(state.ka_t), *kac = here(state.ka_c), *kbt = here(state.kb_t),
+         *kbc = here(state.kb_c);
+  double* ks = here(state.ks);
   std::uint8_t* failed = state.failed.data() + first;
   const double* band = state.band.data() + first;
   // Read only under nonlocal erosion (the array is empty otherwise).

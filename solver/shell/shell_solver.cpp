@@ -236,34 +236,32 @@ void ShellSolver::init_adjacency() {
     for (int i = 0; i < 4; ++i) node_slot_[fill[quads_[e][i]]++] = static_cast<int>(4 * e + i);
 }
 
+namespace {
+
+/// Copies three arrays of one value per node into the state's (set_velocity, ...).
+void assign_nodes(const char* what, std::array<std::span<const double>, 3> from,
+                  std::array<std::span<double>, 3> to) {
+  for (int k = 0; k < 3; ++k)
+    if (from[k].size() != to[k].size())
+      throw std::invalid_argument(std::string(what) + ": one value per node");
+  for (int k = 0; k < 3; ++k) std::copy(from[k].begin(), from[k].end(), to[k].begin());
+}
+
+} // namespace
+
 void ShellSolver::set_velocity(std::span<const double> vx, std::span<const double> vy,
                                std::span<const double> vz) {
-  const std::size_t nn = num_nodes();
-  if (vx.size() != nn || vy.size() != nn || vz.size() != nn)
-    throw std::invalid_argument("set_velocity: one value per node");
-  std::copy(vx.begin(), vx.end(), state_.vx().begin());
-  std::copy(vy.begin(), vy.end(), state_.vy().begin());
-  std::copy(vz.begin(), vz.end(), state_.vz().begin());
+  assign_nodes("set_velocity", {vx, vy, vz}, {state_.vx(), state_.vy(), state_.vz()});
 }
 
 void ShellSolver::set_angular_velocity(std::span<const double> wx, std::span<const double> wy,
                                        std::span<const double> wz) {
-  const std::size_t nn = num_nodes();
-  if (wx.size() != nn || wy.size() != nn || wz.size() != nn)
-    throw std::invalid_argument("set_angular_velocity: one value per node");
-  std::copy(wx.begin(), wx.end(), state_.wx().begin());
-  std::copy(wy.begin(), wy.end(), state_.wy().begin());
-  std::copy(wz.begin(), wz.end(), state_.wz().begin());
+  assign_nodes("set_angular_velocity", {wx, wy, wz}, {state_.wx(), state_.wy(), state_.wz()});
 }
 
 void ShellSolver::set_positions(std::span<const double> x, std::span<const double> y,
                                 std::span<const double> z) {
-  const std::size_t nn = num_nodes();
-  if (x.size() != nn || y.size() != nn || z.size() != nn)
-    throw std::invalid_argument("set_positions: one value per node");
-  std::copy(x.begin(), x.end(), state_.x().begin());
-  std::copy(y.begin(), y.end(), state_.y().begin());
-  std::copy(z.begin(), z.end(), state_.z().begin());
+  assign_nodes("set_positions", {x, y, z}, {state_.x(), state_.y(), state_.z()});
 }
 
 void ShellSolver::erode_element(std::size_t e) {
@@ -289,54 +287,46 @@ void ShellSolver::restore_state(const ShellSnapshot& snap) {
   state_ = s;
 }
 
-void ShellSolver::compute_forces(double dt) {
-  const std::size_t ne = quads_.size();
-  const std::size_t chunk = static_cast<std::size_t>(options_.chunk);
-  const long long nchunks = static_cast<long long>((ne + chunk - 1) / chunk);
-  const int npt = npt_;
+ElementConstants ShellSolver::element_constants() const {
   const double h = section_.thickness_m;
   const double ks = section_.shear_factor;
   const auto& hg = options_.hourglass;
   ElementConstants c;
-  c.npt = npt, c.hw = 0.5 * h, c.ks = ks;
+  c.npt = npt_, c.hw = 0.5 * h, c.ks = ks;
   c.cm_fac = hg.membrane * e_max_ * h / 8.0;
   c.cb_fac = hg.bending * e_max_ * h * h * h / 192.0;
   c.cw_fac = hg.warp * ks * g_max_ * h / 6.0; // x A B.B: transverse-shear scale
   c.g13s = 0.5 * (shear_g13_ + shear_g23_), c.g13d = 0.5 * (shear_g13_ - shear_g23_);
   c.wave_speed = wave_speed_, c.min_dt = options_.erosion_min_dt_s, c.t = state_.time;
+  return c;
+}
+
+ElementViews ShellSolver::element_views(std::span<const std::uint8_t> failed) {
+  ShellState& S = state_;
+  ElementViews v;
+  v.x = S.x(), v.y = S.y(), v.z = S.z(), v.vx = S.vx(), v.vy = S.vy(), v.vz = S.vz();
+  v.wx = S.wx(), v.wy = S.wy(), v.wz = S.wz();
+  v.quads = quads_, v.cos2f = cos2f_, v.sin2f = sin2f_;
+  v.zeta = zeta_, v.weight = weight_, v.cos2a = cos2a_, v.sin2a = sin2a_;
+  v.pressures = pressures_;
+  v.gam = S.shear_strains(), v.hgq = S.hourglass_forces(), v.pstrain = S.point_strains();
+  v.efor = S.element_forces(), v.eext = S.element_loads(), v.res = S.resultants();
+  v.eint = S.internal_energy(), v.ehg = S.hourglass_energy(), v.wext = S.external_work();
+  v.dte = S.critical_dt(), v.eroded = S.eroded(), v.failed = failed;
+  return v;
+}
+
+void ShellSolver::compute_forces(double dt) {
+  const std::size_t ne = quads_.size();
+  const std::size_t chunk = static_cast<std::size_t>(options_.chunk);
+  const long long nchunks = static_cast<long long>((ne + chunk - 1) / chunk);
+  const int npt = npt_;
+  const ElementConstants c = element_constants();
   const bool fabric = material_.kind == MaterialKind::fabric58;
   Fabric58State& fst = state_.fabric();
   const std::span<std::uint8_t> failed = fabric ? std::span(fst.failed) : state_.point_failed();
+  const ElementViews ev = element_views(failed);
   ShellState& S = state_;
-  const ElementViews ev{S.x(),
-                        S.y(),
-                        S.z(),
-                        S.vx(),
-                        S.vy(),
-                        S.vz(),
-                        S.wx(),
-                        S.wy(),
-                        S.wz(),
-                        quads_,
-                        cos2f_,
-                        sin2f_,
-                        zeta_,
-                        weight_,
-                        cos2a_,
-                        sin2a_,
-                        pressures_,
-                        S.shear_strains(),
-                        S.hourglass_forces(),
-                        S.point_strains(),
-                        S.element_forces(),
-                        S.element_loads(),
-                        S.resultants(),
-                        S.internal_energy(),
-                        S.hourglass_energy(),
-                        S.external_work(),
-                        S.critical_dt(),
-                        S.eroded(),
-                        failed};
   const bool loads = !pressures_.empty();
   const int nthreads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
   const std::size_t parallel_min = static_cast<std::size_t>(std::max(0, options_.parallel_min));

@@ -21,6 +21,9 @@
 
 namespace si::shell {
 
+struct ElementConstants; // shell/element_kernel.hpp
+struct ElementViews;
+
 /// Linear elastic orthotropic plane stress in the layer axes (a = 0 deg, b transverse), with
 /// elastic transverse shear. `isotropic()` builds the special case. Optional max-strain erosion.
 struct ElasticMaterial {
@@ -219,6 +222,8 @@ private:
   void init_adjacency();
   void init_points(const std::vector<double>& size0);
   // Time step (integrator.cpp, boundary.cpp, shell_springs.cpp).
+  ElementConstants element_constants() const;
+  ElementViews element_views(std::span<const std::uint8_t> failed);
   void update_springs();
   void apply_constraints(double dt, double dta);
   void add_nodal_force_work(double dt);
