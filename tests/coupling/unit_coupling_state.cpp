@@ -2,25 +2,24 @@
 // the Euler solver by copy), n cycles recorded, restore, the same n cycles again: bitwise equal.
 #include "support_coupling.hpp"
 
+#include <cstddef>
 #include <cstring>
 #include <gtest/gtest.h>
+#include <span>
 #include <stdexcept>
 
 namespace si::coupling::test {
 namespace {
 
-template <class T>
-bool same_bits(std::span<const T> a, std::span<const T> b) {
-  return a.size() == b.size() &&
-         (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
+/// The bytes of a contiguous range (vector, span, array): equal bytes, equal bits.
+template <class R>
+std::vector<std::byte> bytes(const R& r) {
+  const auto b = std::as_bytes(std::span(r));
+  return {b.begin(), b.end()};
 }
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return same_bits(std::span<const T>(a), std::span<const T>(b));
-}
-template <class T, std::size_t N>
-bool same_bits(const std::array<T, N>& a, const std::array<T, N>& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(T) * N) == 0;
+template <class A, class B>
+bool same_bits(const A& a, const B& b) {
+  return bytes(a) == bytes(b);
 }
 
 /// What n cycles leave: the shell and coupling states, the stepper's and Euler's outputs.

@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <gtest/gtest.h>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -15,14 +16,12 @@ using namespace si::shell;
 
 namespace {
 
-template <class T>
-bool same_bits(std::span<const T> a, std::span<const T> b) {
-  return a.size() == b.size() &&
-         (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
-}
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return same_bits(std::span<const T>(a), std::span<const T>(b));
+/// Bitwise equality of two contiguous ranges (vectors, spans, arrays).
+template <class A, class B>
+bool same_bits(const A& a, const B& b) {
+  const std::span sa(a), sb(b);
+  return sa.size() == sb.size() &&
+         (sa.empty() || !std::memcmp(sa.data(), sb.data(), sa.size_bytes()));
 }
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
