@@ -38,11 +38,17 @@ public:
   double time() const override { return stepper().time(); }
   long long cycle() const override { return stepper().cycle(); }
   double last_dt() const override { return stepper().last_dt(); }
-  double next_dt() const override { return m.shell->stable_dt(); }
-  void step(double /*dt_limit*/) override { stepper().step(); } // TEMP until the stepper clips
+  double next_dt() const override { return stepper().next_dt(); }
+  void step(double dt_limit) override { stepper().step(dt_limit); }
   bool clips() const override { return false; }
-  void save() override {}    // TEMP
-  void restore() override {} // TEMP
+  void save() override {
+    stepper().save_state(snapshot);
+    m.euler->save_state(euler_snapshot);
+  }
+  void restore() override {
+    stepper().restore_state(snapshot);
+    m.euler->restore_state(euler_snapshot);
+  }
   std::string check() override {
     const double e =
         m.euler->kinetic_energy() + m.euler->internal_energy() + m.shell->energies().total();
@@ -221,6 +227,8 @@ private:
   const Case& cs;
   CoupledRunOptions opt;
   CoupledModel m;
+  coupling::CoupledSnapshot snapshot; ///< the loop's last: shell, coupling and stepper
+  euler::EulerSnapshot euler_snapshot;
   /// The share of the whole target the model holds: histories and summary give whole-target
   /// values (forces, energies, masses, eroded counts).
   double sf = 1;

@@ -153,9 +153,9 @@ namespace {
 void precut_hole(shell::ShellSolver& s, const std::array<double, 2>& aim, double radius) {
   for (std::size_t e = 0; e < s.num_elements(); ++e) {
     double cx = 0, cy = 0;
-    for (int n : s.quads_[e]) cx += 0.25 * s.x0_[n], cy += 0.25 * s.y0_[n];
+    for (int n : s.quads()[e]) cx += 0.25 * s.initial_x()[n], cy += 0.25 * s.initial_y()[n];
     const double dx = cx - aim[0], dy = cy - aim[1];
-    if (dx * dx + dy * dy <= radius * radius) s.eroded_[e] = 1;
+    if (dx * dx + dy * dy <= radius * radius) s.erode_element(e);
   }
 }
 } // namespace

@@ -47,8 +47,8 @@ HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> plane
     return e;
   };
   for (std::size_t e = 0; e < ne; ++e) {
-    if (!s.eroded_[e]) continue;
-    for (int n : s.quads_[e]) {
+    if (!s.state().eroded()[e]) continue;
+    for (int n : s.quads()[e]) {
       if (first[n] < 0) {
         first[n] = static_cast<int>(e);
         continue;
@@ -61,10 +61,10 @@ HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> plane
   // (4 at both planes) of itself; one that does not has its copies there, counted as clusters.
   std::vector<std::uint8_t> touches(ne, 0); // bit 0: x = 0, bit 1: y = 0 (per root)
   for (std::size_t e = 0; e < ne; ++e) {
-    if (!s.eroded_[e]) continue;
-    for (int n : s.quads_[e]) {
-      if (planes[0] && on_symmetry_plane(s.x0_[n])) touches[root(static_cast<int>(e))] |= 1;
-      if (planes[1] && on_symmetry_plane(s.y0_[n])) touches[root(static_cast<int>(e))] |= 2;
+    if (!s.state().eroded()[e]) continue;
+    for (int n : s.quads()[e]) {
+      if (planes[0] && on_symmetry_plane(s.initial_x()[n])) touches[root(static_cast<int>(e))] |= 1;
+      if (planes[1] && on_symmetry_plane(s.initial_y()[n])) touches[root(static_cast<int>(e))] |= 2;
     }
   }
   const double copies = (planes[0] ? 2.0 : 1.0) * (planes[1] ? 2.0 : 1.0);
@@ -72,12 +72,11 @@ HoleStats eroded_clusters(const shell::ShellSolver& s, std::array<bool, 2> plane
   std::vector<long long> count(ne, 0);
   HoleStats h;
   for (std::size_t e = 0; e < ne; ++e) {
-    if (!s.eroded_[e]) continue;
-    const auto& q = s.quads_[e];
-    const double d1[3] = {s.x0_[q[2]] - s.x0_[q[0]], s.y0_[q[2]] - s.y0_[q[0]],
-                          s.z0_[q[2]] - s.z0_[q[0]]};
-    const double d2[3] = {s.x0_[q[3]] - s.x0_[q[1]], s.y0_[q[3]] - s.y0_[q[1]],
-                          s.z0_[q[3]] - s.z0_[q[1]]};
+    if (!s.state().eroded()[e]) continue;
+    const auto& q = s.quads()[e];
+    const auto x0 = s.initial_x(), y0 = s.initial_y(), z0 = s.initial_z();
+    const double d1[3] = {x0[q[2]] - x0[q[0]], y0[q[2]] - y0[q[0]], z0[q[2]] - z0[q[0]]};
+    const double d2[3] = {x0[q[3]] - x0[q[1]], y0[q[3]] - y0[q[1]], z0[q[3]] - z0[q[1]]};
     const double cx = d1[1] * d2[2] - d1[2] * d2[1], cy = d1[2] * d2[0] - d1[0] * d2[2],
                  cz = d1[0] * d2[1] - d1[1] * d2[0];
     const double a = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
@@ -109,12 +108,13 @@ std::vector<double> column_surface(const CoupledModel& m, std::vector<std::uint8
   intact.assign(zs.size(), 0);
   const auto& s = *m.shell;
   for (std::size_t e = 0; e < s.num_elements(); ++e) {
-    const auto& q = s.quads_[e];
+    const auto& q = s.quads()[e];
+    const auto sx = s.state().x(), sy = s.state().y(), sz = s.state().z();
     double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, cx = 0, cy = 0, cz = 0;
     for (int n : q) {
-      x0 = std::min(x0, s.nx_[n]), x1 = std::max(x1, s.nx_[n]);
-      y0 = std::min(y0, s.ny_[n]), y1 = std::max(y1, s.ny_[n]);
-      cx += 0.25 * s.nx_[n], cy += 0.25 * s.ny_[n], cz += 0.25 * s.nz_[n];
+      x0 = std::min(x0, sx[n]), x1 = std::max(x1, sx[n]);
+      y0 = std::min(y0, sy[n]), y1 = std::max(y1, sy[n]);
+      cx += 0.25 * sx[n], cy += 0.25 * sy[n], cz += 0.25 * sz[n];
     }
     const int i0 = std::max(0, static_cast<int>(std::ceil((x0 - grid.origin[0]) / h - 0.5)));
     const int i1 = std::min(nx - 1, static_cast<int>(std::floor((x1 - grid.origin[0]) / h - 0.5)));
@@ -127,7 +127,7 @@ std::vector<double> column_surface(const CoupledModel& m, std::vector<std::uint8
         const std::size_t col_ix = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
         if (!(d2 < best[col_ix])) continue;
         best[col_ix] = d2, zs[col_ix] = cz;
-        intact[col_ix] = s.eroded_[e] ? 0 : 1;
+        intact[col_ix] = s.state().eroded()[e] ? 0 : 1;
       }
   }
   return zs;
@@ -201,9 +201,10 @@ double node_reaction(const CoupledModel& m, int n) {
   const auto& s = *m.shell;
   // Support and spring forces on the node (one of the two is zero on an edge node).
   std::array<double, 3> r{};
-  for (int d = 0; d < 3; ++d) r[d] = s.reaction_[3 * i + d] + s.fspr_[3 * i + d];
+  const auto& st = s.state();
+  for (int d = 0; d < 3; ++d) r[d] = st.reactions()[3 * i + d] + st.spring_forces()[3 * i + d];
   for (int a = 0; a < 2; ++a) {
-    if (!m.planes[a] || !on_symmetry_plane(a == 0 ? s.x0_[i] : s.y0_[i])) continue;
+    if (!m.planes[a] || !on_symmetry_plane(a == 0 ? s.initial_x()[i] : s.initial_y()[i])) continue;
     for (int d = 0; d < 3; ++d) r[d] = d == a ? 0.0 : 2.0 * r[d];
   }
   return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
@@ -214,8 +215,9 @@ std::pair<double, double> erosion_measure_max(const shell::ShellSolver& s) {
   double em_r = 0;
   if (em.second >= 0) {
     double cx = 0, cy = 0, cz = 0;
-    for (int n : s.quads_[static_cast<std::size_t>(em.second)])
-      cx += 0.25 * s.x0_[n], cy += 0.25 * s.y0_[n], cz += 0.25 * s.z0_[n];
+    const auto x0 = s.initial_x(), y0 = s.initial_y(), z0 = s.initial_z();
+    for (int n : s.quads()[static_cast<std::size_t>(em.second)])
+      cx += 0.25 * x0[n], cy += 0.25 * y0[n], cz += 0.25 * z0[n];
     em_r = std::sqrt(cx * cx + cy * cy + cz * cz);
   }
   return {em.first, em_r};

@@ -43,8 +43,8 @@ public:
   double last_dt() const override { return solver->last_dt(); }
   double next_dt() const override { return solver->next_dt(); }
   void step(double dt_limit) override { solver->step(dt_limit); }
-  void save() override {}    // TEMP
-  void restore() override {} // TEMP
+  void save() override { solver->save_state(snapshot); }
+  void restore() override { solver->restore_state(snapshot); }
   std::string check() override {
     const double e = solver->kinetic_energy() + solver->internal_energy();
     return std::isfinite(e) ? std::string() : "the Euler energies are not finite (NaN)";
@@ -170,7 +170,8 @@ private:
   SimulateOptions opt;
   RigidPlateModel model;
   std::unique_ptr<euler::EulerSolver> solver;
-  std::string mass_col; ///< "mass_<gelatin material>"
+  euler::EulerSnapshot snapshot; ///< the loop's last (a refused cycle goes back to it)
+  std::string mass_col;          ///< "mass_<gelatin material>"
   double rho0 = 0, v0 = 0, area = 0, length = 0, mass_full = 0, e0 = 0;
   double last_imp = 0, impulse = 0, t_shift = 0;
   double peak_force = 0;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace si::coupling {
@@ -19,11 +20,10 @@ inline void shape(double xi, double eta, double N[4]) {
 }
 
 double quad_area(const shell::ShellSolver& s, std::size_t e) {
-  const auto& q = s.quads_[e];
-  const double ax = s.x0_[q[2]] - s.x0_[q[0]], ay = s.y0_[q[2]] - s.y0_[q[0]],
-               az = s.z0_[q[2]] - s.z0_[q[0]];
-  const double bx = s.x0_[q[3]] - s.x0_[q[1]], by = s.y0_[q[3]] - s.y0_[q[1]],
-               bz = s.z0_[q[3]] - s.z0_[q[1]];
+  const auto& q = s.quads()[e];
+  const auto x0 = s.initial_x(), y0 = s.initial_y(), z0 = s.initial_z();
+  const double ax = x0[q[2]] - x0[q[0]], ay = y0[q[2]] - y0[q[0]], az = z0[q[2]] - z0[q[0]];
+  const double bx = x0[q[3]] - x0[q[1]], by = y0[q[3]] - y0[q[1]], bz = z0[q[3]] - z0[q[1]];
   const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
   return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
 }
@@ -35,13 +35,15 @@ double quad_area(const shell::ShellSolver& s, std::size_t e) {
 bool point_kinematics(const shell::ShellSolver& shell, const std::array<int, 4>& q, double xi,
                       double eta, double lag_s, double xp[3], double vp[3], double nn[3],
                       double N[4]) {
+  const shell::ShellState& s = shell.state();
+  const auto x = s.x(), y = s.y(), z = s.z(), vx = s.vx(), vy = s.vy(), vz = s.vz();
   double X[4][3], V[4][3];
   for (int a = 0; a < 4; ++a) {
     const int n = q[a];
-    V[a][0] = shell.vx_[n], V[a][1] = shell.vy_[n], V[a][2] = shell.vz_[n];
-    X[a][0] = shell.nx_[n] - lag_s * V[a][0];
-    X[a][1] = shell.ny_[n] - lag_s * V[a][1];
-    X[a][2] = shell.nz_[n] - lag_s * V[a][2];
+    V[a][0] = vx[n], V[a][1] = vy[n], V[a][2] = vz[n];
+    X[a][0] = x[n] - lag_s * V[a][0];
+    X[a][1] = y[n] - lag_s * V[a][1];
+    X[a][2] = z[n] - lag_s * V[a][2];
   }
   shape(xi, eta, N);
   for (int k = 0; k < 3; ++k) xp[k] = 0, vp[k] = 0;
@@ -140,10 +142,10 @@ PenaltyCoupling::PenaltyCoupling(const shell::ShellSolver& shell, const euler::E
         parea_.push_back(a);
       }
   }
-  pd_.assign(np, 0.0);
-  pside_.assign(np, 0);
-  js_.assign(3 * shell.num_nodes(), 0.0);
-  fext_added_.assign(3 * shell.num_nodes(), 0.0);
+  st_.pd.assign(np, 0.0);
+  st_.pside.assign(np, 0);
+  st_.js.assign(3 * shell.num_nodes(), 0.0);
+  st_.fext_added.assign(3 * shell.num_nodes(), 0.0);
   du_.assign(3 * euler.num_nodes(), 0.0);
   touched_flag_.assign(euler.num_nodes(), 0);
 }
@@ -159,20 +161,22 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
   // Nodes this light are zeroed by the Euler solver (round-off debris): they get no impulse.
   const double light = 1e-8 * rho0_ * v0;
 
-  active_ = 0;
-  max_d_ = 0;
-  last_force_ = {0, 0, 0};
+  st_.active = 0;
+  st_.max_d = 0;
+  st_.last_force = {0, 0, 0};
   touched_.clear();
   const std::size_t np = pe_.size();
+  const auto eroded = shell.state().eroded();
+  const auto quads = shell.quads();
   // Serial over points: the scatter to shared nodes stays in a fixed order (thread-count
   // independent); the cost is small next to either solver's step.
   for (std::size_t p = 0; p < np; ++p) {
     const std::size_t e = pe_[p];
-    if (shell.eroded_[e]) { // eroded elements do not couple
-      pd_[p] = 0, pside_[p] = 0;
+    if (eroded[e]) { // eroded elements do not couple
+      st_.pd[p] = 0, st_.pside[p] = 0;
       continue;
     }
-    const auto& q = shell.quads_[e];
+    const auto& q = quads[e];
     double xp[3], vp[3], nn[3], N[4];
     if (!point_kinematics(shell, q, pxi_[p], peta_[p], lag_s, xp, vp, nn, N)) continue;
 
@@ -182,7 +186,7 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     const int ci = static_cast<int>(std::floor(gx)), cj = static_cast<int>(std::floor(gy)),
               ck = static_cast<int>(std::floor(gz));
     if (ci < 0 || cj < 0 || ck < 0 || ci >= nx || cj >= ny || ck >= nz) {
-      pd_[p] = 0;
+      st_.pd[p] = 0;
       continue;
     }
     // Gelatin on either face: the cells half a cell away along +-n.
@@ -195,12 +199,12 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     // thin the film gets, until the gelatin separates (d <= 0). The wet side is fixed by the
     // first contact and kept: a film thinned below the threshold and swept by the rebounding
     // shell would otherwise pass through and be held on the wrong side.
-    if (pside_[p] == 0) {
+    if (st_.pside[p] == 0) {
       if (std::max(vfp, vfm) < thr) continue;
-      pside_[p] = vfp >= vfm ? 1 : -1;
+      st_.pside[p] = vfp >= vfm ? 1 : -1;
     }
-    const double s = pside_[p];
-    if (pd_[p] == 0 && (s > 0 ? vfp : vfm) < thr) continue;
+    const double s = st_.pside[p];
+    if (st_.pd[p] == 0 && (s > 0 ? vfp : vfm) < thr) continue;
     const double m[3] = {s * nn[0], s * nn[1], s * nn[2]}; // towards the fluid
 
     Stencil st = stencil(euler, ci, cj, ck, gx - ci, gy - cj, gz - ck, light);
@@ -209,25 +213,25 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     const double M = st.M;
     double* uf = st.uf;
     if (!(M > 0)) { // no gelatin left at the point
-      pd_[p] = 0;
+      st_.pd[p] = 0;
       continue;
     }
     for (int k = 0; k < 3; ++k) uf[k] /= M;
     // Approach rate: fluid velocity relative to the shell, into the shell (against m).
     const double rate = -((uf[0] - vp[0]) * m[0] + (uf[1] - vp[1]) * m[1] + (uf[2] - vp[2]) * m[2]);
-    pd_[p] += rate * dt;
-    if (pd_[p] <= 0) { // separated
-      pd_[p] = 0;
+    st_.pd[p] += rate * dt;
+    if (st_.pd[p] <= 0) { // separated
+      st_.pd[p] = 0;
       continue;
     }
-    ++active_;
-    max_d_ = std::max(max_d_, pd_[p]);
+    ++st_.active;
+    st_.max_d = std::max(st_.max_d, st_.pd[p]);
     const double A = parea_[p];
     const double nc = std::max(1.0, h_ * h_ / A); // points per cell face
     double k = k0_ * A;
     if (dt > 0) k = std::min(k, opt_.stability_factor * M / (dt * dt * nc));
     const double cdamp = 2.0 * opt_.damping_ratio * std::sqrt(k * M / nc);
-    const double F = k * pd_[p] + cdamp * rate;
+    const double F = k * st_.pd[p] + cdamp * rate;
     if (!(F > 0)) continue;                                            // no adhesion
     const double J[3] = {F * dt * m[0], F * dt * m[1], F * dt * m[2]}; // impulse on the fluid
     for (int c = 0; c < 8; ++c) {
@@ -239,9 +243,9 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     }
     for (int a = 0; a < 4; ++a) {
       const int n = q[a];
-      for (int k2 = 0; k2 < 3; ++k2) js_[3 * n + k2] -= N[a] * J[k2];
+      for (int k2 = 0; k2 < 3; ++k2) st_.js[3 * n + k2] -= N[a] * J[k2];
     }
-    for (int k2 = 0; k2 < 3; ++k2) last_force_[k2] -= J[k2] / dt;
+    for (int k2 = 0; k2 < 3; ++k2) st_.last_force[k2] -= J[k2] / dt;
   }
 
   apply_fluid_increments(euler);
@@ -256,10 +260,10 @@ void PenaltyCoupling::apply_fluid_increments(euler::EulerSolver& euler) {
     const double u[3] = {ux[n], uy[n], uz[n]};
     const double un[3] = {u[0] + du_[3 * n], u[1] + du_[3 * n + 1], u[2] + du_[3 * n + 2]};
     const double mn = nmass[n];
-    totals_.work_on_fluid_J +=
+    st_.totals.work_on_fluid_J +=
         0.5 * mn *
         (un[0] * un[0] + un[1] * un[1] + un[2] * un[2] - u[0] * u[0] - u[1] * u[1] - u[2] * u[2]);
-    for (int k = 0; k < 3; ++k) totals_.impulse_on_fluid_N_s[k] += mn * du_[3 * n + k];
+    for (int k = 0; k < 3; ++k) st_.totals.impulse_on_fluid_N_s[k] += mn * du_[3 * n + k];
     euler.set_node_velocity(n, un[0], un[1], un[2]);
     du_[3 * n] = du_[3 * n + 1] = du_[3 * n + 2] = 0;
     touched_flag_[n] = 0;
@@ -268,26 +272,26 @@ void PenaltyCoupling::apply_fluid_increments(euler::EulerSolver& euler) {
 
 std::array<double, 3> PenaltyCoupling::pending_impulse() const {
   std::array<double, 3> s{0, 0, 0};
-  for (std::size_t n = 0; n < js_.size() / 3; ++n)
-    for (int k = 0; k < 3; ++k) s[k] += js_[3 * n + k];
+  for (std::size_t n = 0; n < st_.js.size() / 3; ++n)
+    for (int k = 0; k < 3; ++k) s[k] += st_.js[3 * n + k];
   return s;
 }
 
 void PenaltyCoupling::hand_over(shell::ShellSolver& shell, double dta) {
   if (!(dta > 0)) throw SolverError("coupling: non-positive shell step in hand_over");
-  handed_ = {0, 0, 0};
+  st_.handed = {0, 0, 0};
   const std::size_t nn = shell.num_nodes();
   for (std::size_t n = 0; n < nn; ++n)
     for (int k = 0; k < 3; ++k) {
-      const double j = js_[3 * n + k];
+      const double j = st_.js[3 * n + k];
       const double f = j / dta;
-      fext_added_[3 * n + k] = f;
-      shell.fext_[3 * n + k] += f;
-      handed_[k] += j;
-      totals_.impulse_on_shell_N_s[k] += j;
-      js_[3 * n + k] = 0;
+      st_.fext_added[3 * n + k] = f;
+      st_.handed[k] += j;
+      st_.totals.impulse_on_shell_N_s[k] += j;
+      st_.js[3 * n + k] = 0;
     }
-  last_dta_ = dta;
+  shell.add_external_forces(st_.fext_added);
+  st_.last_dta = dta;
 }
 
 void PenaltyCoupling::account_shell_work(const shell::ShellSolver& shell,
@@ -295,17 +299,32 @@ void PenaltyCoupling::account_shell_work(const shell::ShellSolver& shell,
                                          std::span<const double> vy_before,
                                          std::span<const double> vz_before) {
   const std::size_t nn = shell.num_nodes();
+  const auto vx = shell.state().vx(), vy = shell.state().vy(), vz = shell.state().vz();
   double w = 0;
   for (std::size_t n = 0; n < nn; ++n) {
-    const double* f = &fext_added_[3 * n];
+    const double* f = &st_.fext_added[3 * n];
     if (f[0] == 0 && f[1] == 0 && f[2] == 0) continue;
-    w += 0.5 * last_dta_ *
-         (f[0] * (vx_before[n] + shell.vx_[n]) + f[1] * (vy_before[n] + shell.vy_[n]) +
-          f[2] * (vz_before[n] + shell.vz_[n]));
+    w += 0.5 * st_.last_dta *
+         (f[0] * (vx_before[n] + vx[n]) + f[1] * (vy_before[n] + vy[n]) +
+          f[2] * (vz_before[n] + vz[n]));
   }
-  totals_.work_on_shell_J += w;
-  std::fill(fext_added_.begin(), fext_added_.end(), 0.0);
-  handed_ = {0, 0, 0};
+  st_.totals.work_on_shell_J += w;
+  std::fill(st_.fext_added.begin(), st_.fext_added.end(), 0.0);
+  st_.handed = {0, 0, 0};
+}
+
+void PenaltyCoupling::save_state(CouplingSnapshot& snap) const {
+  snap.state = st_;
+}
+
+void PenaltyCoupling::restore_state(const CouplingSnapshot& snap) {
+  if (snap.state.pd.size() != st_.pd.size() || snap.state.js.size() != st_.js.size())
+    throw std::invalid_argument("PenaltyCoupling::restore_state: snapshot of another model");
+  st_ = snap.state;
+  // The per-call scratch is empty between calls; a call that threw may have left some.
+  for (std::size_t n : touched_)
+    du_[3 * n] = du_[3 * n + 1] = du_[3 * n + 2] = 0, touched_flag_[n] = 0;
+  touched_.clear();
 }
 
 // ------------------------------------------------------------------------------ CoupledStepper
@@ -316,15 +335,25 @@ CoupledStepper::CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& sh
     throw InputError("", 0, "coupling", "Euler and shell must start at the same time");
 }
 
-void CoupledStepper::step() {
+double CoupledStepper::next_dt() const {
+  return opt_.shell_dt_fixed_s > 0 ? opt_.shell_dt_fixed_s : shell_.stable_dt();
+}
+
+void CoupledStepper::step(double dt_limit) {
   const std::size_t nn = shell_.num_nodes();
-  vbx_ = shell_.vx_, vby_ = shell_.vy_, vbz_ = shell_.vz_;
+  const shell::ShellState& ss = shell_.state();
+  vbx_.assign(ss.vx().begin(), ss.vx().end());
+  vby_.assign(ss.vy().begin(), ss.vy().end());
+  vbz_.assign(ss.vz().begin(), ss.vz().end());
   const double t0 = shell_.time();
-  const double dts = shell_.step(); // takes the impulse handed over at the end of the last cycle
+  // The shell takes the impulse handed over at the end of the last cycle. A shorter step than the
+  // one it was handed over for (a retry) applies it over that shorter interval (docs/coupling.md).
+  const double dts = shell_.step(dt_limit);
   const double dta = 0.5 * (shell_dt_prev_ + dts);
   coupling_.account_shell_work(shell_, vbx_, vby_, vbz_);
+  const auto reaction = ss.reactions();
   for (std::size_t n = 0; n < nn; ++n)
-    for (int k = 0; k < 3; ++k) support_impulse_[k] += shell_.reaction_[3 * n + k] * dta;
+    for (int k = 0; k < 3; ++k) support_impulse_[k] += reaction[3 * n + k] * dta;
   (void)t0;
   shell_dt_prev_ = dts;
 
@@ -354,16 +383,32 @@ void CoupledStepper::step() {
   ++cycle_;
 }
 
+void CoupledStepper::save_state(CoupledSnapshot& snap) const {
+  shell_.save_state(snap.shell);
+  coupling_.save_state(snap.coupling);
+  snap.cycle = cycle_, snap.last_dt = last_dt_, snap.shell_dt_prev = shell_dt_prev_;
+  snap.force = force_, snap.support_impulse = support_impulse_;
+}
+
+void CoupledStepper::restore_state(const CoupledSnapshot& snap) {
+  shell_.restore_state(snap.shell);
+  coupling_.restore_state(snap.coupling);
+  cycle_ = snap.cycle, last_dt_ = snap.last_dt, shell_dt_prev_ = snap.shell_dt_prev;
+  force_ = snap.force, support_impulse_ = snap.support_impulse;
+}
+
 std::array<double, 3> CoupledStepper::momentum() const {
   std::array<double, 3> p = euler_.momentum();
   const auto& T = euler_.totals();
   const std::size_t nn = shell_.num_nodes();
   const auto h = coupling_.pending_impulse();
   const auto& hf = coupling_.in_fext_impulse();
+  const auto mass = shell_.mass();
+  const auto vx = shell_.state().vx(), vy = shell_.state().vy(), vz = shell_.state().vz();
   for (std::size_t n = 0; n < nn; ++n) {
-    p[0] += shell_.mass_[n] * shell_.vx_[n];
-    p[1] += shell_.mass_[n] * shell_.vy_[n];
-    p[2] += shell_.mass_[n] * shell_.vz_[n];
+    p[0] += mass[n] * vx[n];
+    p[1] += mass[n] * vy[n];
+    p[2] += mass[n] * vz[n];
   }
   for (int k = 0; k < 3; ++k)
     p[k] += h[k] + hf[k] + T.outflow_momentum_N_s[k] + T.wall_impulse_N_s[k] - support_impulse_[k];

@@ -9,14 +9,16 @@
 // other way. The fluid part goes to the 8 Euler nodes around the point (trilinear weights, mass
 // weighted so massless nodes get nothing), the shell part to the element's 4 nodes (bilinear
 // weights). Both parts are applied as the same impulse: the momentum exchanged is equal and
-// opposite to round-off. Only the public APIs of the two solvers are used (see the report for the
-// hooks that would make this cheaper).
+// opposite to round-off. Only the public APIs of the two solvers are used: the shell's read-only
+// state (ShellSolver::state()) and its add_external_forces, the Euler's velocities, masses and
+// set_node_velocity.
 #include "euler/euler_solver.hpp"
 #include "shell/shell_solver.hpp"
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -60,6 +62,23 @@ struct CouplingTotals {
   double energy_J() const { return -(work_on_fluid_J + work_on_shell_J); }
 };
 
+/// The evolving state of a PenaltyCoupling, one block (save_state / restore_state).
+struct CouplingState {
+  std::vector<double> pd;         ///< per point: accumulated penetration, m
+  std::vector<std::int8_t> pside; ///< per point: wet side, +1 along the normal, -1 against, 0 none
+  std::vector<double> js;         ///< 3 per shell node: impulse kept until hand_over, N s
+  std::vector<double> fext_added; ///< 3 per shell node: force added by the last hand_over, N
+  std::array<double, 3> handed{0, 0, 0}, last_force{0, 0, 0};
+  CouplingTotals totals;
+  std::size_t active = 0;         ///< active points at the last call
+  double max_d = 0, last_dta = 0; ///< largest penetration of the last call; last hand_over step
+};
+
+/// A saved CouplingState (PenaltyCoupling::save_state / restore_state).
+struct CouplingSnapshot {
+  CouplingState state;
+};
+
 class PenaltyCoupling {
 public:
   PenaltyCoupling(const shell::ShellSolver& shell, const euler::EulerSolver& euler,
@@ -70,10 +89,11 @@ public:
   /// F dt now (nodal velocities) and keeps the opposite impulse for the shell (hand_over).
   void couple(euler::EulerSolver& euler, const shell::ShellSolver& shell, double dt, double lag_s);
 
-  /// Puts the kept shell impulse into the shell's external nodal forces (fext_) for its next
-  /// step, divided by that step's averaged step `dta` = (dt_prev + dt_next) / 2 (central
-  /// difference), so that the momentum it receives is the impulse exactly. Call after
-  /// ShellSolver::step() (which refreshes fext_) and before the next one.
+  /// Puts the kept shell impulse into the shell's external nodal forces
+  /// (ShellSolver::add_external_forces) for its next step, divided by that step's averaged step
+  /// `dta` = (dt_prev + dt_next) / 2 (central difference), so that the momentum it receives is
+  /// the impulse exactly. Call after ShellSolver::step() (which refreshes the external forces)
+  /// and before the next one.
   void hand_over(shell::ShellSolver& shell, double dta);
   /// Work of the impulse handed over on the shell, from its velocities before and after the step
   /// that took it. Call right after that step with the velocities saved before it.
@@ -83,16 +103,21 @@ public:
   /// Impulse kept for the shell and not yet handed over (momentum in transit), N s.
   std::array<double, 3> pending_impulse() const;
   /// Impulse handed over and not yet taken by a shell step.
-  const std::array<double, 3>& in_fext_impulse() const { return handed_; }
-  const CouplingTotals& totals() const { return totals_; }
+  const std::array<double, 3>& in_fext_impulse() const { return st_.handed; }
+  const CouplingTotals& totals() const { return st_.totals; }
   /// Force on the shell of the last couple() call (sum over the points), N.
-  const std::array<double, 3>& last_force() const { return last_force_; }
+  const std::array<double, 3>& last_force() const { return st_.last_force; }
   std::size_t num_points() const { return pe_.size(); }
-  std::size_t active_points() const { return active_; }
+  std::size_t active_points() const { return st_.active; }
   int points_per_edge() const { return npe_; }
   /// Largest penetration among active points at the last call, m.
-  double max_penetration() const { return max_d_; }
+  double max_penetration() const { return st_.max_d; }
   double stiffness_N_m() const { return k0_; }
+
+  /// Copies the evolving state into `snap` (storage reused); restore_state puts it back, so
+  /// that a coupled step can be redone bitwise (with the shell and Euler states restored too).
+  void save_state(CouplingSnapshot& snap) const;
+  void restore_state(const CouplingSnapshot& snap);
 
 private:
   /// Adds the velocity increments of one couple() call to the touched Euler nodes (sorted, so
@@ -106,18 +131,10 @@ private:
   std::vector<std::uint32_t> pe_;  ///< element
   std::vector<double> pxi_, peta_; ///< parametric position in [-1, 1]^2
   std::vector<double> parea_;      ///< area, m^2 (initial configuration)
-  std::vector<double> pd_;         ///< accumulated penetration, m
-  std::vector<std::int8_t> pside_; ///< fluid side: +1 along the element normal, -1 against, 0 none
-  // shell impulse per node (3 per node), kept until hand_over
-  std::vector<double> js_;
-  std::vector<double> fext_added_; ///< 3 per node: force put into fext_ by the last hand_over
   std::vector<double> du_;         ///< 3 per Euler node: velocity increments of one call
   std::vector<std::size_t> touched_;
   std::vector<std::uint8_t> touched_flag_;
-  std::array<double, 3> handed_{0, 0, 0}, last_force_{0, 0, 0};
-  CouplingTotals totals_;
-  std::size_t active_ = 0;
-  double max_d_ = 0, last_dta_ = 0;
+  CouplingState st_; ///< everything that evolves
 };
 
 /// Advances an Euler solver and a shell solver together. One cycle: shell step (taking the
@@ -125,11 +142,25 @@ private:
 /// evaluated before each (the Euler sub-cycles only when its own step is the smaller one), then
 /// the impulse handed to the shell. Common step = min(Euler next_dt, shell stable_dt) whenever
 /// the shell's is the smaller; otherwise the Euler takes equal sub-steps of its stable size.
+/// The evolving state of a CoupledStepper: the shell's, the coupling's and the stepper's own
+/// (the Euler solver's is not in it: the caller saves that one).
+struct CoupledSnapshot {
+  shell::ShellSnapshot shell;
+  CouplingSnapshot coupling;
+  long long cycle = 0;
+  double last_dt = 0, shell_dt_prev = 0;
+  std::array<double, 3> force{0, 0, 0}, support_impulse{0, 0, 0};
+};
+
 class CoupledStepper {
 public:
   CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& shell,
                  const CouplingOptions& options = {});
-  void step();
+  /// One coupled cycle: the shell's step (its stable or fixed step, or `dt_limit` when shorter:
+  /// a refused cycle taken again), then the Euler solver over the same interval.
+  void step(double dt_limit = std::numeric_limits<double>::infinity());
+  /// The shell step the next cycle takes when nothing limits it, s.
+  double next_dt() const;
   double time() const { return shell_.time(); }
   long long cycle() const { return cycle_; }
   double last_dt() const { return last_dt_; }
@@ -145,6 +176,10 @@ public:
   shell::ShellSolver& shell() { return shell_; }
   const euler::EulerSolver& euler() const { return euler_; }
   const shell::ShellSolver& shell() const { return shell_; }
+  /// Saves / restores the shell, the coupling and the stepper (not the Euler solver): with the
+  /// Euler state restored as well, step() again gives the same results bitwise.
+  void save_state(CoupledSnapshot& snap) const;
+  void restore_state(const CoupledSnapshot& snap);
 
 private:
   euler::EulerSolver& euler_;
