@@ -2,11 +2,15 @@
 // rules, cancellation, and the refusal of a failed cycle (snapshot, bitwise replay, half step).
 #include "core/error.hpp"
 #include "driver/loop.hpp"
+#include "driver/model.hpp"
+#include "io/case/case_file.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,7 +58,7 @@ struct Counts {
   std::vector<double> frame_times;
 };
 
-LoopOutcome run(Recorder& s, LoopPlan plan, Counts& n, RunObserver& obs,
+LoopOutcome run(Stepper& s, LoopPlan plan, Counts& n, RunObserver& obs,
                 std::function<bool()> end_now = {}) {
   return run_time_loop(s, plan, obs,
                        {[&] { ++n.records; },
@@ -173,6 +177,69 @@ TEST(TimeLoop, ACycleThatFailsAgainAtHalfItsStepStopsTheRunWithBothDiagnoses) {
     EXPECT_NE(m.find("half the step"), std::string::npos) << m;
   }
   EXPECT_EQ(n.records, 3);
+}
+
+} // namespace
+} // namespace si::driver
+
+namespace si::driver {
+namespace {
+
+/// The Euler solver of the coarse 117 m/s Wilbeck case under the loop. `fail_at`: that cycle
+/// (1-based), when taken with its full step, wrecks the state (a NaN velocity) and throws, as a
+/// breakdown mid-cycle would. `halve_at`: that cycle is taken with half its step from the start
+/// (the reference the retry must reproduce).
+class EulerStepper : public Stepper {
+public:
+  explicit EulerStepper(const Case& c) {
+    const RigidPlateModel m = make_rigid_plate_model(c);
+    s = std::make_unique<euler::EulerSolver>(m.grid, m.materials, m.bc, euler_options(c, {}));
+    Case placed = c;
+    placed.projectile.standoff_m = m.standoff_m;
+    place_projectile(*s, placed, m.grid, false);
+  }
+  std::unique_ptr<euler::EulerSolver> s;
+  euler::EulerSnapshot snap;
+  long long fail_at = -1, halve_at = -1;
+
+  double time() const override { return s->time(); }
+  long long cycle() const override { return s->cycle(); }
+  double last_dt() const override { return s->last_dt(); }
+  double next_dt() const override { return s->next_dt(); }
+  void step(double limit) override {
+    const double stable = s->next_dt();
+    if (s->cycle() + 1 == halve_at) limit = 0.5 * std::min(limit, stable);
+    s->step(limit);
+    if (s->cycle() == fail_at && s->last_dt() > 0.75 * stable) {
+      s->set_node_velocity(0, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+      throw SolverError("planted breakdown");
+    }
+  }
+  void save() override { s->save_state(snap); }
+  void restore() override { s->restore_state(snap); }
+};
+
+TEST(TimeLoop, ARefusedEulerCycleEndsBitwiseWhereAHalfStepFromTheStartEnds) {
+  const Case c =
+      io::load_case(std::string(SI_SOURCE_DIR) + "/resources/cases/wilbeck_117_coarse.toml");
+  const LoopPlan plan{.t_end_s = 1.0, .max_cycles = 40, .snapshot_every = 16};
+  RunObserver obs;
+  Counts n1, n2;
+  EulerStepper retried(c), reference(c);
+  retried.fail_at = 21; // 5 cycles after the snapshot of cycle 16: replayed, then halved
+  reference.halve_at = 21;
+  const LoopOutcome o = run(retried, plan, n1, obs);
+  const LoopOutcome r = run(reference, plan, n2, obs);
+  EXPECT_EQ(o.retries, 1);
+  EXPECT_EQ(r.retries, 0);
+  ASSERT_EQ(retried.cycle(), 40);
+  ASSERT_EQ(reference.cycle(), 40);
+  EXPECT_EQ(retried.time(), reference.time());
+  const auto a = retried.s->state().block(), b = reference.s->state().block();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(retried.s->totals().wall_impulse_N_s, reference.s->totals().wall_impulse_N_s);
+  EXPECT_EQ(n1.records, 40); // the refused attempt and the replayed cycles are not recorded
 }
 
 } // namespace
