@@ -1,1 +1,6 @@
+# Runs through the driver: the time loop, the summary, calibration, the rigid-plate and coupled
+# runs, the verdict and the threshold search (the solvers' own tests link si_solver only).
 si_module_tests(driver LIBS si::driver)
+# The probe-farm test starts `softimpact run` child processes.
+target_compile_definitions(si_tests_driver_unit PRIVATE SI_CLI_EXE="$<TARGET_FILE:softimpact>")
+add_dependencies(si_tests_driver_unit softimpact)
