@@ -3,8 +3,17 @@
 // A sub-command's callback throws si::InputError for bad input (exit 2) and si::SolverError when
 // the run cannot continue (exit 3); main() turns them into one message line.
 #include <CLI/CLI.hpp>
+#include <stdexcept>
 
 namespace si::cli {
+
+/// Exit code of a run stopped by SIGTERM or SIGINT after writing its checkpoint
+/// (docs/user-guide.md).
+inline constexpr int kExitStoppedBySignal = 4;
+/// Thrown by `run` after such a stop; main() turns it into kExitStoppedBySignal.
+struct StoppedBySignal : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 void add_info_command(CLI::App& app);
 void add_mesh_command(CLI::App& app);

@@ -1,6 +1,7 @@
 // softimpact: command-line front end. Dispatch only; the work is in the libraries.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "io/results/checkpoint.hpp"
 
 #include <cstdio>
 #include <fmt/core.h>
@@ -24,6 +25,12 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   } catch (const si::InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const si::cli::StoppedBySignal& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return si::cli::kExitStoppedBySignal;
+  } catch (const si::io::CheckpointError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   } catch (const si::SolverError& e) {

@@ -3,9 +3,11 @@
 // (loop.hpp), with whole-target histories, the momentum end rule and the penetration verdict
 // (docs/coupling.md, docs/threshold.md).
 #include "core/error.hpp"
+#include "coupling/coupling_archive.hpp"
 #include "driver/frames.hpp"
 #include "driver/run.hpp"
 #include "driver/run_common.hpp"
+#include "euler/euler_archive.hpp"
 #include "io/case/case_file.hpp"
 
 #include <algorithm>
@@ -54,6 +56,9 @@ public:
         m.euler->kinetic_energy() + m.euler->internal_energy() + m.shell->energies().total();
     return std::isfinite(e) ? std::string() : "the energies are not finite (NaN)";
   }
+
+  void write_state(io::CheckpointWriter& w) override { visit_state(w); }
+  void read_state(io::CheckpointReader& r) override { visit_state(r); }
 
   LoopPlan plan() const override {
     LoopPlan p;
@@ -224,6 +229,33 @@ public:
   }
 
 private:
+  /// The solvers (their own snapshots, not the loop's: a retry may still need those) and the
+  /// accumulators of the histories and the verdict.
+  template <class Ar>
+  void visit_state(Ar& ar) {
+    coupling::CoupledSnapshot cs_snap;
+    euler::EulerSnapshot es;
+    if constexpr (!Ar::loading) stepper().save_state(cs_snap), m.euler->save_state(es);
+    coupling::visit_fields(ar, cs_snap);
+    euler::visit_fields(ar, es);
+    if constexpr (Ar::loading) stepper().restore_state(cs_snap), m.euler->restore_state(es);
+    for (auto [name, v] : {std::pair{"coupled.impulse_N_s", &impulse},
+                           {"coupled.peak_force_N", &peak_force},
+                           {"coupled.t_first_s", &t_first},
+                           {"coupled.t_last_s", &t_last},
+                           {"coupled.mass_beyond_kg", &mass_beyond},
+                           {"coupled.leak_max", &leak_max},
+                           {"coupled.mass_through_kg", &mass_through},
+                           {"coupled.p_through", &p_through},
+                           {"coupled.out_prev_kg", &out_prev},
+                           {"coupled.out_beyond_kg", &out_beyond},
+                           {"coupled.out_beyond_p", &out_beyond_p},
+                           {"coupled.p_beyond", &p_beyond},
+                           {"coupled.p_toward", &p_toward}})
+      ar(name, *v);
+    ar("coupled.delivered", delivered);
+  }
+
   const Case& cs;
   CoupledRunOptions opt;
   CoupledModel m;
@@ -248,9 +280,14 @@ private:
 
 } // namespace
 
+std::unique_ptr<Run> make_coupled_run(const Case& c, RunObserver& obs,
+                                      const CoupledRunOptions& opt) {
+  return std::make_unique<CoupledRun>(c, obs, opt);
+}
+
 RunResult run_coupled_case(const Case& c, const fs::path& out_dir, RunObserver& obs,
                            const CoupledRunOptions& opt) {
-  auto run = prepare_run(c, out_dir, [&] { return std::make_unique<CoupledRun>(c, obs, opt); });
+  auto run = prepare_run(c, out_dir, [&] { return make_coupled_run(c, obs, opt); });
   if (opt.write_files) prepare_run_dir(c, out_dir);
   return run_with_outputs(*run, c, out_dir, obs, opt.write_files);
 }

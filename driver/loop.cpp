@@ -53,14 +53,25 @@ LoopOutcome run_time_loop(Stepper& s, const LoopPlan& plan, RunObserver& obs,
   LoopOutcome out;
   const double t_end = plan.t_end_s;
   const double out_dt = plan.out_dt_s > 0 ? plan.out_dt_s : t_end;
-  double next_out = 0;
-  hooks.frame();
-  next_out += out_dt;
+  double next_out = plan.next_out_s;
+  if (!plan.resume) {
+    hooks.frame();
+    next_out += out_dt;
+  }
   ProgressThrottle progress(plan.start);
+  auto last_checkpoint = plan.start;
+  long long checkpoint_cycle = -1; // one checkpoint a cycle at most
+  const auto checkpoint = [&] {
+    if (!hooks.checkpoint || checkpoint_cycle == s.cycle()) return;
+    hooks.checkpoint(next_out);
+    checkpoint_cycle = s.cycle();
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
   std::vector<double> since; // limits of the cycles taken since the snapshot
   bool saved = false;
   while (s.time() < t_end * (1 - 1e-12)) {
     if (obs.cancel_requested()) {
+      if (obs.checkpoint_requested()) checkpoint(); // a signal: keep the state to restart from
       out.cancelled = true;
       break;
     }
@@ -87,6 +98,11 @@ LoopOutcome run_time_loop(Stepper& s, const LoopPlan& plan, RunObserver& obs,
     }
     progress.maybe_report(obs, s.time() - plan.t_shift_s, t_end - plan.t_shift_s, s.cycle(),
                           s.last_dt());
+    const bool due =
+        plan.checkpoint_every_s > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+            plan.checkpoint_every_s;
+    if (due || obs.checkpoint_requested()) checkpoint();
   }
   out.completed = !out.cancelled && (out.ended_by_rule || s.time() >= t_end * (1 - 1e-12));
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - plan.start).count();

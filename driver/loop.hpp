@@ -38,11 +38,15 @@ public:
 };
 
 struct LoopPlan {
-  double t_end_s = 0;       ///< solver time at which the run ends
-  double out_dt_s = 0;      ///< interval between frames (<= 0: one at the start and the end)
-  long long max_cycles = 0; ///< > 0: stop (not completed) after this many cycles
-  double t_shift_s = 0;     ///< solver time - the histories' time (progress shows the latter)
-  int snapshot_every = 16;  ///< cycles between snapshots (a retry replays at most this many)
+  double t_end_s = 0;            ///< solver time at which the run ends
+  double out_dt_s = 0;           ///< interval between frames (<= 0: one at the start and the end)
+  long long max_cycles = 0;      ///< > 0: stop (not completed) after this many cycles
+  double t_shift_s = 0;          ///< solver time - the histories' time (progress shows the latter)
+  int snapshot_every = 16;       ///< cycles between snapshots (a retry replays at most this many)
+  double checkpoint_every_s = 0; ///< > 0: hooks.checkpoint() after this much wall time
+  /// A restarted run: no frame at the start, the next output at `next_out_s`.
+  bool resume = false;
+  double next_out_s = 0;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(); ///< wall clock
 };
 
@@ -50,6 +54,9 @@ struct LoopHooks {
   std::function<void()> record;  ///< after each accepted cycle
   std::function<void()> frame;   ///< at the start, at each output time and at an early end
   std::function<bool()> end_now; ///< after record(): the run's own end rule (may be empty)
+  /// Writes a checkpoint of the state after the cycle just taken; its argument is the loop's
+  /// next output time (may be empty: no checkpoints).
+  std::function<void(double next_out_s)> checkpoint;
 };
 
 struct LoopOutcome {
@@ -61,7 +68,8 @@ struct LoopOutcome {
 };
 
 /// Runs `s` from its current state to the plan's end. Throws SolverError when a refused cycle
-/// fails again with half its step.
+/// fails again with half its step. Checkpoints: every plan.checkpoint_every_s of wall time, and
+/// when the observer asks (checkpoint_requested(): a signal), also right before a cancel.
 LoopOutcome run_time_loop(Stepper& s, const LoopPlan& plan, RunObserver& obs,
                           const LoopHooks& hooks);
 

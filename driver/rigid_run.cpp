@@ -4,6 +4,7 @@
 #include "driver/frames.hpp"
 #include "driver/run.hpp"
 #include "driver/run_common.hpp"
+#include "euler/euler_archive.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -49,6 +50,9 @@ public:
     const double e = solver->kinetic_energy() + solver->internal_energy();
     return std::isfinite(e) ? std::string() : "the Euler energies are not finite (NaN)";
   }
+
+  void write_state(io::CheckpointWriter& w) override { visit_state(w); }
+  void read_state(io::CheckpointReader& r) override { visit_state(r); }
 
   LoopPlan plan() const override {
     LoopPlan p;
@@ -166,6 +170,19 @@ public:
   }
 
 private:
+  /// The solver (its own snapshot, not the loop's: a retry may still need that) and the
+  /// accumulators of the histories.
+  template <class Ar>
+  void visit_state(Ar& ar) {
+    euler::EulerSnapshot snap;
+    if constexpr (!Ar::loading) solver->save_state(snap);
+    euler::visit_fields(ar, snap);
+    if constexpr (Ar::loading) solver->restore_state(snap);
+    ar("rigid.last_impulse_N_s", last_imp);
+    ar("rigid.impulse_N_s", impulse);
+    ar("rigid.peak_force_N", peak_force);
+  }
+
   const Case& cs;
   SimulateOptions opt;
   RigidPlateModel model;
@@ -191,9 +208,12 @@ RunResult simulate(const Case& c, RunObserver& obs, const SimulateOptions& opt) 
   return r;
 }
 
+std::unique_ptr<Run> make_rigid_plate_run(const Case& c) {
+  return std::make_unique<RigidPlateRun>(c, SimulateOptions{});
+}
+
 RunResult run_case(const Case& c, const fs::path& out_dir, RunObserver& obs) {
-  auto run = prepare_run(c, out_dir,
-                         [&] { return std::make_unique<RigidPlateRun>(c, SimulateOptions{}); });
+  auto run = prepare_run(c, out_dir, [&] { return make_rigid_plate_run(c); });
   prepare_run_dir(c, out_dir);
   if (!c.euler.cells[0] && c.projectile.resolved.viscosity_Pa_s != 0.0)
     obs.on_log(LogLevel::warning, "gelatin viscosity is not modelled by the Euler solver yet");

@@ -43,4 +43,10 @@ RunResult run_case(const Case& c, const std::filesystem::path& out_dir, RunObser
 RunResult run_coupled_case(const Case& c, const std::filesystem::path& out_dir, RunObserver& obs,
                            const CoupledRunOptions& opt = {});
 
+/// Continues the run in `run_dir` from its newest checkpoint (checkpoint.bin, or .prev when the
+/// newest is damaged), with the folder's case.toml; `threads` > 0 overrides [run] threads.
+/// The histories, frames and summary end as the uninterrupted run's would (docs/results.md,
+/// "Checkpoints"). io::CheckpointError when no usable checkpoint is there.
+RunResult restart_run(const std::filesystem::path& run_dir, RunObserver& obs, int threads = 0);
+
 } // namespace si::driver

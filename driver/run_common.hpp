@@ -6,12 +6,14 @@
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "core/run.hpp"
+#include "driver/checkpoint.hpp"
 #include "driver/loop.hpp"
 #include "driver/resources.hpp"
 #include "driver/run.hpp"
 #include "driver/summary.hpp"
 #include "io/case/case_file.hpp"
 #include "io/case/file_util.hpp"
+#include "io/results/checkpoint.hpp"
 #include "io/results/history_io.hpp"
 #include "io/results/results_writer.hpp"
 
@@ -86,22 +88,52 @@ public:
   virtual double grid_cells() const = 0;
   /// Fills r.summary for the final state; `status`: completed|cancelled|stopped|failed.
   virtual void fill_summary(RunResult& r, const std::string& status) = 0;
+  /// The run's own state in a checkpoint: the solvers' snapshots and the run's accumulators
+  /// (driver/checkpoint.cpp writes the loop's, the histories' and the frames' around it).
+  virtual void write_state(io::CheckpointWriter& w) = 0;
+  virtual void read_state(io::CheckpointReader& r) = 0;
+  double wall_before_s = 0; ///< wall time of the run before its restart
+};
+
+/// The two kinds of run (rigid_run.cpp, coupled_run.cpp).
+std::unique_ptr<Run> make_rigid_plate_run(const Case& c);
+std::unique_ptr<Run> make_coupled_run(const Case& c, RunObserver& obs,
+                                      const CoupledRunOptions& opt = {});
+
+/// The case as a checkpoint names it: case_to_toml without what a restart may change (threads,
+/// checkpoint interval) and without the file it was read from.
+inline std::string checkpoint_case_text(Case c) {
+  c.source_file.clear();
+  c.run.threads = 0;
+  c.run.checkpoint_interval_s = 0;
+  return io::case_to_toml(c);
+}
+
+/// What run_loop adds to the run's own plan: checkpoints and a restart.
+struct LoopExtras {
+  std::function<void(double next_out_s)> checkpoint;
+  double checkpoint_every_s = 0;
+  const Resume* resume = nullptr;
 };
 
 /// Runs the loop of `run`, `on_frame` at each output, and returns the outcome as a RunResult
 /// (no summary yet).
-inline RunResult run_loop(Run& run, RunObserver& obs, const std::function<void()>& on_frame) {
+inline RunResult run_loop(Run& run, RunObserver& obs, const std::function<void()>& on_frame,
+                          const LoopExtras& extras = {}) {
   LoopPlan plan = run.plan();
   run.start = plan.start = std::chrono::steady_clock::now();
+  plan.checkpoint_every_s = extras.checkpoint_every_s;
+  if (extras.resume) plan.resume = true, plan.next_out_s = extras.resume->next_out_s;
   const LoopOutcome o = run_time_loop(
-      run, plan, obs, {[&] { run.record(); }, on_frame, [&] { return run.end_now(); }});
+      run, plan, obs,
+      {[&] { run.record(); }, on_frame, [&] { return run.end_now(); }, extras.checkpoint});
   RunResult r;
   r.completed = o.completed;
   r.cancelled = o.cancelled;
   r.retries = o.retries;
   r.cycles = run.cycle();
   r.end_time_s = run.history_time();
-  r.wall_s = o.wall_s;
+  r.wall_s = o.wall_s + run.wall_before_s;
   r.cell_cycles_per_s =
       r.wall_s > 0 ? run.grid_cells() * static_cast<double>(r.cycles) / r.wall_s : 0;
   return r;
@@ -111,9 +143,25 @@ inline RunResult run_loop(Run& run, RunObserver& obs, const std::function<void()
 /// histories at each output, then histories.csv and summary.json at the end. A SolverError
 /// writes them with status "failed" and the error, is logged, and is rethrown.
 inline RunResult run_with_outputs(Run& run, const Case& c, const std::filesystem::path& out_dir,
-                                  RunObserver& obs, bool write_files) {
+                                  RunObserver& obs, bool write_files,
+                                  const Resume* resume = nullptr) {
   std::unique_ptr<io::ResultWriter> writer;
   if (write_files && c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
+  if (writer && resume) writer->resume(resume->entries, resume->frames);
+  LoopExtras extras;
+  extras.resume = resume;
+  if (write_files) {
+    extras.checkpoint_every_s = c.run.checkpoint_interval_s;
+    extras.checkpoint = [&, text = checkpoint_case_text(c)](double next_out) {
+      const auto file = out_dir / kCheckpointFile;
+      const double wall =
+          run.wall_before_s +
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
+      write_checkpoint(file, text, run, next_out, wall, writer.get());
+      obs.on_log(LogLevel::info, fmt::format("checkpoint at cycle {}, t = {:.6e} s: {}",
+                                             run.cycle(), run.history_time(), file.string()));
+    };
+  }
   const auto write_histories = [&] {
     if (write_files) io::write_history_csv(out_dir / "histories.csv", run.hist);
   };
@@ -123,17 +171,21 @@ inline RunResult run_with_outputs(Run& run, const Case& c, const std::filesystem
   };
   RunResult r;
   try {
-    r = run_loop(run, obs, [&] {
-      auto fr = run.frame();
-      if (writer) writer->write_frame(*fr);
-      write_histories();
-      obs.on_frame(std::move(fr));
-    });
+    r = run_loop(
+        run, obs,
+        [&] {
+          auto fr = run.frame();
+          if (writer) writer->write_frame(*fr);
+          write_histories();
+          obs.on_frame(std::move(fr));
+        },
+        extras);
   } catch (const SolverError& e) {
     RunResult fail;
     fail.out_dir = out_dir;
     fail.cycles = run.cycle();
     fail.wall_s =
+        run.wall_before_s +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
     run.fill_summary(fail, "failed");
     fail.summary.error = std::string(e.what());

@@ -16,3 +16,14 @@ target_link_libraries(si_results PUBLIC si::case fmt::fmt nlohmann_json::nlohman
                                  ${VTK_LIBRARIES} PRIVATE si::warnings)
 file(GLOB SI_RESULTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp)
 target_sources(si_results PRIVATE ${SI_RESULTS_SOURCES})
+
+# Checkpoints are bound to the product version and the source revision (io/results/checkpoint.hpp).
+find_package(Git QUIET)
+set(SI_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SI_REVISION
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/results/checkpoint.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SI_PRODUCT_VERSION=\"${PROJECT_VERSION}+${SI_REVISION}\"")

@@ -104,6 +104,12 @@ constexpr CaseKey kKeys[] = {
    .help = "when a coupled run ends: at end_time_s, or by the momentum rule (2.5 to 6 l / V0, "
            "docs/threshold.md)",
    .comment = "\"fixed\" (end_time_s) | \"momentum\" (coupled: 2.5-6 l/V0, docs/threshold.md)"},
+  {.section = "run", .key = "checkpoint_interval_s", .unit = "s",
+   .field = SI_FIELD(run.checkpoint_interval_s), .range = kNonNegative,
+   .label = "Checkpoint every (0 = never)",
+   .help = "wall-clock seconds between checkpoints (restart files, softimpact run --restart); 0 = "
+           "none",
+   .comment = "s of wall time between checkpoints, 0 = none"},
 
   {.section = "projectile", .key = "length_m", .unit = "m", .field = SI_FIELD(projectile.length_m),
    .range = kPositive, .label = "Length", .help = "gelatin cylinder length",

@@ -42,6 +42,12 @@ public:
   /// Writes the frame's parts (whichever are present) and rewrites results.pvd.
   FrameWriteStats write_frame(const Frame& frame);
 
+  /// Continues a run folder whose first `frames` frames (listed by `entries`) are written: the
+  /// next frame gets the next index and results.pvd lists them all (a restarted run).
+  void resume(std::vector<PvdEntry> entries, std::size_t frames) {
+    entries_ = std::move(entries);
+    frames_ = frames;
+  }
   std::size_t frames_written() const { return frames_; }
   const std::filesystem::path& directory() const { return dir_; }
   std::filesystem::path pvd_path() const { return dir_ / "results.pvd"; }

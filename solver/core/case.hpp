@@ -96,6 +96,8 @@ struct RunConfig {
   double dt_min_fraction = 1e-3; ///< abort when dt < this * initial dt
   /// Coupled runs: "momentum" ignores end_time_s (2.5 - 6 l / V0, docs/threshold.md).
   EndRule end_rule = EndRule::fixed;
+  /// > 0: write a checkpoint (restart file) every this many seconds of wall time; 0 = none.
+  double checkpoint_interval_s = 0;
   bool operator==(const RunConfig&) const = default;
 };
 

@@ -28,6 +28,15 @@ public:
     for (std::size_t i = 0; i < row.size(); ++i) columns_[i].values.push_back(row[i]);
     ++rows_;
   }
+  /// A history with these columns (all of one length): a restarted run's (checkpoints).
+  static History from_columns(std::vector<HistoryColumn> columns) {
+    History h;
+    h.rows_ = columns.empty() ? 0 : columns.front().values.size();
+    for (const auto& c : columns)
+      if (c.values.size() != h.rows_) throw std::logic_error("History: columns of unequal length");
+    h.columns_ = std::move(columns);
+    return h;
+  }
   std::size_t rows() const { return rows_; }
   const std::vector<HistoryColumn>& columns() const { return columns_; }
   const HistoryColumn* find(const std::string& name) const {

@@ -27,6 +27,9 @@ public:
   virtual void on_log(LogLevel, const std::string&) {}
   /// Polled every cycle; true stops the run cleanly after the current cycle (results kept).
   virtual bool cancel_requested() { return false; }
+  /// Polled every cycle; true writes a checkpoint after the current cycle (runs that write
+  /// files). With cancel_requested() it is written before the run stops (SIGTERM / SIGINT).
+  virtual bool checkpoint_requested() { return false; }
 };
 
 } // namespace si
