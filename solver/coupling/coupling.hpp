@@ -12,6 +12,7 @@
 // opposite to round-off. Only the public APIs of the two solvers are used: the shell's read-only
 // state (ShellSolver::state()) and its add_external_forces, the Euler's velocities, masses and
 // set_node_velocity.
+#include "core/archive.hpp"
 #include "euler/euler_solver.hpp"
 #include "shell/shell_solver.hpp"
 
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace si::coupling {
@@ -62,6 +64,16 @@ struct CouplingTotals {
   double energy_J() const { return -(work_on_fluid_J + work_on_shell_J); }
 };
 
+/// The fields for a checkpoint (core/archive.hpp).
+template <class Ar, class S>
+requires SnapshotOf<S, CouplingTotals>
+void visit_fields(Ar& ar, S& s) {
+  ar("totals.impulse_on_shell_N_s", s.impulse_on_shell_N_s),
+      ar("totals.impulse_on_fluid_N_s", s.impulse_on_fluid_N_s),
+      ar("totals.work_on_fluid_J", s.work_on_fluid_J),
+      ar("totals.work_on_shell_J", s.work_on_shell_J);
+}
+
 /// The evolving state of a PenaltyCoupling, one block (save_state / restore_state).
 struct CouplingState {
   std::vector<double> pd;         ///< per point: accumulated penetration, m
@@ -78,6 +90,28 @@ struct CouplingState {
 struct CouplingSnapshot {
   CouplingState state;
 };
+
+/// The fields for a checkpoint; reading refuses per-point or per-node arrays of unequal lengths
+/// (std::runtime_error).
+template <class Ar, class S>
+requires SnapshotOf<S, CouplingState>
+void visit_fields(Ar& ar, S& s) {
+  ar("coupling.pd", s.pd), ar("coupling.pside", s.pside), ar("coupling.js", s.js),
+      ar("coupling.fext_added", s.fext_added), ar("coupling.handed", s.handed),
+      ar("coupling.last_force", s.last_force);
+  visit_fields(ar, s.totals);
+  ar("coupling.active", s.active), ar("coupling.max_d", s.max_d),
+      ar("coupling.last_dta", s.last_dta);
+  if constexpr (Ar::loading)
+    if (s.pside.size() != s.pd.size() || s.fext_added.size() != s.js.size())
+      throw std::runtime_error("coupling state: arrays of unequal lengths");
+}
+
+template <class Ar, class S>
+requires SnapshotOf<S, CouplingSnapshot>
+void visit_fields(Ar& ar, S& s) {
+  visit_fields(ar, s.state);
+}
 
 class PenaltyCoupling {
 public:
@@ -151,6 +185,17 @@ struct CoupledSnapshot {
   double last_dt = 0, shell_dt_prev = 0;
   std::array<double, 3> force{0, 0, 0}, support_impulse{0, 0, 0};
 };
+
+/// The fields for a checkpoint (core/archive.hpp): the shell's, the coupling's, the stepper's.
+template <class Ar, class S>
+requires SnapshotOf<S, CoupledSnapshot>
+void visit_fields(Ar& ar, S& s) {
+  visit_fields(ar, s.shell);
+  visit_fields(ar, s.coupling);
+  ar("coupled.cycle", s.cycle), ar("coupled.last_dt", s.last_dt),
+      ar("coupled.shell_dt_prev", s.shell_dt_prev), ar("coupled.force", s.force),
+      ar("coupled.support_impulse", s.support_impulse);
+}
 
 class CoupledStepper {
 public:

@@ -7,6 +7,7 @@
 //  - damage never decreases; a point whose erosion criterion is met gets failed[i] = 1 and returns
 //    zero stress from then on; the element erodes when all its points have failed.
 // Equations, defaults and the inconsistent-data rule: docs/fabric58.md.
+#include "core/archive.hpp"
 #include "core/case.hpp"
 
 #include <cstddef>
@@ -104,6 +105,18 @@ struct Fabric58State {
   std::vector<double> band;
   void resize(std::size_t n);
 };
+
+/// The arrays of a Fabric58State for a checkpoint (core/archive.hpp).
+template <class Ar, class S>
+requires SnapshotOf<S, Fabric58State>
+void visit_fields(Ar& ar, S& s) {
+  ar("fabric.wa", s.wa), ar("fabric.wb", s.wb), ar("fabric.ws", s.ws),
+      ar("fabric.eps_eff", s.eps_eff), ar("fabric.eps_nl", s.eps_nl), ar("fabric.failed", s.failed),
+      ar("fabric.wa_t", s.wa_t), ar("fabric.wa_c", s.wa_c), ar("fabric.wb_t", s.wb_t),
+      ar("fabric.wb_c", s.wb_c), ar("fabric.ka_t", s.ka_t), ar("fabric.ka_c", s.ka_c),
+      ar("fabric.kb_t", s.kb_t), ar("fabric.kb_c", s.kb_c), ar("fabric.ks", s.ks),
+      ar("fabric.band", s.band);
+}
 
 /// Sets the characteristic length (m) of points [first, first + count): band = h / h_ref when the
 /// card is regularised, 1 otherwise.

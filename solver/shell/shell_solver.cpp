@@ -282,7 +282,9 @@ void ShellSolver::save_state(ShellSnapshot& snap) const {
 void ShellSolver::restore_state(const ShellSnapshot& snap) {
   const ShellState& s = snap.state;
   if (s.num_nodes() != state_.num_nodes() || s.num_elements() != state_.num_elements() ||
-      s.num_points() != state_.num_points() || s.num_springs() != state_.num_springs())
+      s.num_points() != state_.num_points() || s.num_springs() != state_.num_springs() ||
+      s.fabric().wa.size() != state_.fabric().wa.size() ||
+      s.fabric().eps_nl.size() != state_.fabric().eps_nl.size())
     throw std::invalid_argument("restore_state: the snapshot is of another shell model");
   state_ = s;
 }

@@ -176,7 +176,7 @@ public:
   /// (mesh, boundaries, loads, springs) is not in it and must not change in between.
   void save_state(ShellSnapshot& snap) const;
   /// Puts back a state saved by save_state of this solver; throws std::invalid_argument when its
-  /// sizes (nodes, elements, points, springs) do not match.
+  /// sizes (nodes, elements, points, springs, fabric and nonlocal arrays) do not match.
   void restore_state(const ShellSnapshot& snap);
 
   // --- model (fixed after construction) ---

@@ -2,6 +2,7 @@
 // The evolving state of a ShellSolver in one block: everything a time step reads from the step
 // before and writes for the next (docs/shell.md). ShellSolver hands it out read-only; a copy of it
 // (ShellSnapshot) is what save_state / restore_state exchange, so a step can be redone bitwise.
+#include "core/archive.hpp"
 #include "shell/fabric58.hpp"
 
 #include <array>
@@ -11,6 +12,14 @@
 #include <vector>
 
 namespace si::shell {
+
+class ShellState;
+/// The fields of a ShellState for a checkpoint (core/archive.hpp): the four sizes, the double
+/// and flag blocks, the fabric history, the clock and accumulators. Reading lays the fields out
+/// again from the sizes and refuses blocks of another length (std::runtime_error).
+template <class Ar, class S>
+requires SnapshotOf<S, ShellState>
+void visit_fields(Ar& ar, S& s);
 
 struct Energies {
   double kinetic = 0, internal = 0, hourglass = 0, eroded = 0, spring = 0, damping = 0;
@@ -115,6 +124,13 @@ public:
   bool started = false; ///< the first step has set up the accumulators
 
 private:
+  template <class Ar, class S>
+  requires SnapshotOf<S, ShellState>
+  friend void visit_fields(Ar& ar, S& s);
+  /// After the sizes and blocks were read (visit_fields): lays the fields out from the sizes;
+  /// throws std::runtime_error when a block's or a fabric array's length does not fit them.
+  void adopt_loaded();
+
   enum Real : unsigned {
     kX,
     kY,
@@ -163,5 +179,35 @@ private:
 struct ShellSnapshot {
   ShellState state;
 };
+
+template <class Ar, class S>
+requires SnapshotOf<S, Energies>
+void visit_fields(Ar& ar, S& s) {
+  ar("energies.kinetic", s.kinetic), ar("energies.internal", s.internal),
+      ar("energies.hourglass", s.hourglass), ar("energies.eroded", s.eroded),
+      ar("energies.spring", s.spring), ar("energies.damping", s.damping),
+      ar("energies.external_work", s.external_work),
+      ar("energies.initial_kinetic", s.initial_kinetic);
+}
+
+template <class Ar, class S>
+requires SnapshotOf<S, ShellState>
+void visit_fields(Ar& ar, S& s) {
+  ar("shell.nodes", s.nodes_), ar("shell.elements", s.elements_), ar("shell.points", s.points_),
+      ar("shell.springs", s.springs_), ar("shell.real_block", s.real_),
+      ar("shell.flag_block", s.flag_);
+  visit_fields(ar, s.fabric_);
+  ar("shell.time", s.time), ar("shell.dt_prev", s.dt_prev), ar("shell.dt_next", s.dt_next),
+      ar("shell.kinetic_prev", s.kinetic_prev), ar("shell.cycle", s.cycle);
+  visit_fields(ar, s.acc);
+  ar("shell.started", s.started);
+  if constexpr (Ar::loading) s.adopt_loaded();
+}
+
+template <class Ar, class S>
+requires SnapshotOf<S, ShellSnapshot>
+void visit_fields(Ar& ar, S& s) {
+  visit_fields(ar, s.state);
+}
 
 } // namespace si::shell

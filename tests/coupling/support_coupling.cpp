@@ -39,10 +39,16 @@ Rig make_rig(const RigParams& p) {
   shell::ShellMaterial mat;
   mat.kind = shell::MaterialKind::elastic;
   mat.elastic = shell::ElasticMaterial::isotropic(p.plate_E, 0.3, p.plate_density);
+  mat.elastic.erosion_strain = p.erosion_strain;
   s.shell = std::make_unique<shell::ShellSolver>(mesh, sec, mat);
-  if (p.fixed_edges) {
-    const auto* all = mesh.find_set("edge_all");
-    s.shell->fix("edge_all", all->nodes, shell::dof_all);
+  const auto* all = mesh.find_set("edge_all");
+  if (p.fixed_edges) s.shell->fix("edge_all", all->nodes, shell::dof_all);
+  if (p.spring_yield_N > 0) {
+    SpringConfig springs;
+    springs.stiffness_N_m = p.spring_stiffness_N_m;
+    springs.yield_force_N = p.spring_yield_N;
+    springs.directions = "xyz";
+    s.shell->add_springs("edge_springs", all->nodes, springs);
   }
   s.stepper = std::make_unique<CoupledStepper>(*s.euler, *s.shell, p.coupling);
   return s;

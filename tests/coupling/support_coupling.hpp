@@ -16,7 +16,12 @@ struct RigParams {
   double plate_thickness_m = 0.01;
   double plate_density = 7800, plate_E = 2.0e11;
   bool fixed_edges = true;
-  bool sphere = false; ///< sphere of radius `radius_m` instead of a cylinder
+  /// > 0: the edges (all DOFs) on elastic-plastic springs of this yield force per node, N, and
+  /// stiffness `spring_stiffness_N_m` (set fixed_edges = false).
+  double spring_yield_N = 0.0;
+  double spring_stiffness_N_m = 1.0e6;
+  double erosion_strain = 0.0; ///< plate: elastic max-strain erosion (0 = off)
+  bool sphere = false;         ///< sphere of radius `radius_m` instead of a cylinder
   double radius_m = 0.025, length_m = 0.05, standoff_m = 0.005;
   double velocity_m_s = 100; ///< along -z
   double rho0 = 1000, c0 = 1500, s_hugoniot = 2.0;

@@ -145,4 +145,34 @@ void put_nodes(ShellSolver& s, const NodeArrays& a) {
   s.set_angular_velocity(a.wx, a.wy, a.wz);
 }
 
+/// A fabric plate on elastic-plastic edge springs under a strong central pressure: damage,
+/// failed points, eroded elements and slipping springs within a few hundred steps.
+ShellSolver& damaged_plate(std::unique_ptr<ShellSolver>& keep, bool nonlocal) {
+  ShellMesh mesh = structured_rectangle(-0.05, -0.05, 0.1, 0.1, 16, 16);
+  ShellSection sec;
+  sec.thickness_m = 0.0032;
+  sec.layer_angles_deg = {0, 60, -60};
+  ShellMaterial mat;
+  mat.kind = MaterialKind::fabric58;
+  mat.fabric.erods = 0.06;
+  ShellOptions opt;
+  opt.threads = 2;
+  opt.parallel_min = 0; // the threaded paths too
+  opt.mass_damping_per_s = 50.0;
+  if (nonlocal) opt.nonlocal_radius_m = 0.01;
+  keep = std::make_unique<ShellSolver>(mesh, sec, mat, opt);
+  ShellSolver& s = *keep;
+  SpringConfig springs;
+  springs.stiffness_N_m = 2.0e6;
+  springs.yield_force_N = 200.0;
+  s.add_springs("edge_all", mesh.find_set("edge_all")->nodes, springs);
+  s.fix("corner", std::vector<int>{0}, dof_rotations);
+  PressureLoad p;
+  p.magnitude_Pa = 3.0e8;
+  p.radius_m = 0.02;
+  p.rise_time_s = 1e-5;
+  s.add_pressure(p);
+  return s;
+}
+
 } // namespace si::shell::test

@@ -4,6 +4,7 @@
 #include "shell/shell_solver.hpp"
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -45,5 +46,10 @@ struct NodeArrays {
 };
 NodeArrays nodes_of(const ShellSolver& s);
 void put_nodes(ShellSolver& s, const NodeArrays& a);
+
+/// A fabric plate (16 x 16, three layers) on elastic-plastic edge springs under a strong central
+/// pressure: damage, failed points, eroded elements and slipping springs within a few hundred
+/// steps; `nonlocal`: nonlocal erosion over 10 mm. The solver is kept in `keep`.
+ShellSolver& damaged_plate(std::unique_ptr<ShellSolver>& keep, bool nonlocal);
 
 } // namespace si::shell::test
