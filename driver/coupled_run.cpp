@@ -3,7 +3,6 @@
 // (loop.hpp), with whole-target histories, the momentum end rule and the penetration verdict
 // (docs/coupling.md, docs/threshold.md).
 #include "core/error.hpp"
-#include "coupling/coupling_archive.hpp"
 #include "driver/frames.hpp"
 #include "driver/run.hpp"
 #include "driver/run_common.hpp"
