@@ -1,6 +1,7 @@
 #include "driver/threshold.hpp"
 
 #include "core/error.hpp"
+#include "driver/checkpoint.hpp"
 #include "driver/run.hpp"
 #include "io/case/case_file.hpp"
 #include "io/case/file_util.hpp"
@@ -413,17 +414,31 @@ struct ProcessFarm {
   pid_t spawn(double v, const fs::path& folder) const {
     fs::create_directories(folder);
     const Case c = probe_case(base, v, keep_end_rule);
-    io::write_file_atomic(folder / "case.toml", io::case_to_toml(c));
+    const std::string text = io::case_to_toml(c);
+    // A probe stopped after a checkpoint (a SIGTERM, a time limit, a crash of the machine) of
+    // this very case goes on from it; any other starts afresh.
+    std::error_code ec;
+    const bool restart = fs::is_regular_file(folder / kCheckpointFile, ec) &&
+                         fs::is_regular_file(folder / "case.toml", ec) &&
+                         io::read_file(folder / "case.toml") == text;
+    if (!restart) io::write_file_atomic(folder / "case.toml", text);
     const std::string log = (folder / "log.txt").string();
-    std::vector<std::string> args{
-        exe.string(),    "run",       (folder / "case.toml").string(), "-o",
-        folder.string(), "--threads", std::to_string(threads)};
+    std::vector<std::string> args =
+        restart ? std::vector<std::string>{exe.string(),    "run",       "--restart",
+                                           folder.string(), "--threads", std::to_string(threads)}
+                : std::vector<std::string>{
+                      exe.string(),    "run",       (folder / "case.toml").string(), "-o",
+                      folder.string(), "--threads", std::to_string(threads)};
+    if (restart)
+      obs.on_log(LogLevel::info,
+                 fmt::format("threshold probe at {:.3f} m/s: continues from its checkpoint", v));
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(),
+                                     O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC), 0644);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     pid_t pid = -1;
     const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);

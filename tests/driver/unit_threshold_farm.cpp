@@ -50,5 +50,30 @@ TEST(ThresholdFarm, ConcurrentProbesAreBitwiseIdenticalToSingleRuns) {
   }
 }
 
+TEST(ThresholdFarm, AProbeStoppedAfterItsCheckpointGoesOnFromIt) {
+  const fs::path dir = fs::path(SI_BINARY_DIR) / "threshold_unit" / "farm_restart";
+  fs::remove_all(dir);
+  const Case base = tiny_case();
+  const Case c60 = probe_case(base, 60, true);
+  // The 60 m/s probe was stopped (a SIGTERM, a time limit) after a checkpoint at cycle 30.
+  struct Stop : RunObserver {
+    int cycles = 0, polls = 0;
+    bool checkpoint_requested() override { return ++cycles == 30; }
+    bool cancel_requested() override { return ++polls > 40; }
+  } stop;
+  const fs::path p60 = dir / probe_folder_name(60);
+  ASSERT_TRUE(run_coupled_case(c60, p60, stop).cancelled);
+  RunObserver obs;
+  ThresholdOptions o;
+  o.jobs = 2;
+  o.resume = true;
+  EXPECT_THROW(find_threshold(base, 60, 100, 5, dir, obs, o, SI_CLI_EXE, true), InputError);
+  const std::string log = io::read_file(p60 / "log.txt");
+  EXPECT_NE(log.find("restarted from"), std::string::npos) << log;
+  const fs::path alone = dir / "alone_60";
+  run_coupled_case(c60, alone, obs);
+  EXPECT_TRUE(io::read_file(p60 / "histories.csv") == io::read_file(alone / "histories.csv"));
+}
+
 } // namespace
 } // namespace si::driver
