@@ -146,7 +146,11 @@ inline RunResult run_with_outputs(Run& run, const Case& c, const std::filesystem
                                   RunObserver& obs, bool write_files,
                                   const Resume* resume = nullptr) {
   std::unique_ptr<io::ResultWriter> writer;
-  if (write_files && c.output.frames) writer = std::make_unique<io::ResultWriter>(out_dir);
+  if (write_files && c.output.frames) {
+    io::ResultWriterOptions wo;
+    wo.clean = !resume; // a restart keeps the frames written before its checkpoint
+    writer = std::make_unique<io::ResultWriter>(out_dir, wo);
+  }
   if (writer && resume) writer->resume(resume->entries, resume->frames);
   LoopExtras extras;
   extras.resume = resume;

@@ -9,10 +9,12 @@
 #include "io/results/history_io.hpp"
 #include "support_tiny_case.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -57,10 +59,25 @@ Case tiny_coupled(int threads) {
   return c;
 }
 
+/// The frame files of a run folder, by name.
+std::vector<std::string> frame_files(const fs::path& dir) {
+  std::vector<std::string> v;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.ends_with(".vtu") || n.ends_with(".vti")) v.push_back(n);
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
 void expect_same_run(const fs::path& a, const fs::path& b, const std::string& last_frame) {
   EXPECT_EQ(bytes(a / "histories.csv"), bytes(b / "histories.csv"));
   EXPECT_EQ(bytes(a / "results.pvd"), bytes(b / "results.pvd"));
-  EXPECT_EQ(bytes(a / last_frame), bytes(b / last_frame)) << last_frame;
+  const auto fa = frame_files(a);
+  ASSERT_EQ(fa, frame_files(b)); // the frames before the checkpoint are kept
+  ASSERT_FALSE(fa.empty());
+  EXPECT_EQ(fa.back(), last_frame);
+  for (const auto& f : fa) EXPECT_EQ(bytes(a / f), bytes(b / f)) << f;
   EXPECT_EQ(summary_without_timing(a), summary_without_timing(b));
 }
 
