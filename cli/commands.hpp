@@ -10,6 +10,8 @@ namespace si::cli {
 /// Exit code of a run stopped by SIGTERM or SIGINT after writing its checkpoint
 /// (docs/user-guide.md).
 inline constexpr int kExitStoppedBySignal = 4;
+/// Exit code when a file cannot be written (disk full, file-size limit, permissions).
+inline constexpr int kExitWriteError = 5;
 /// Thrown by `run` after such a stop; main() turns it into kExitStoppedBySignal.
 struct StoppedBySignal : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -1,12 +1,16 @@
 // softimpact: command-line front end. Dispatch only; the work is in the libraries.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "io/case/file_util.hpp"
 #include "io/results/checkpoint.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <fmt/core.h>
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) must end in a write error naming the file, not a kill.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"SoftImpact: soft-projectile impact on composite structures (explicit ALE)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "softimpact 0.1.0");
@@ -33,6 +37,9 @@ int main(int argc, char** argv) {
   } catch (const si::io::CheckpointError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
+  } catch (const si::io::FileError& e) {
+    fmt::print(stderr, "write error: {}\n", e.what());
+    return si::cli::kExitWriteError;
   } catch (const si::SolverError& e) {
     fmt::print(stderr, "solver error: {}\n", e.what());
     return 3;

@@ -6,6 +6,7 @@
 #include "io/case/case_keys.hpp"
 #include "io/results/field_line.hpp"
 #include "io/results/history_io.hpp"
+#include "io/results/results_reader.hpp"
 #include "io/results/results_writer.hpp"
 
 #include <atomic>
@@ -47,11 +48,12 @@ protected:
     std::error_code ec;
     fs::remove_all(dir_, ec);
   }
-  /// Runs softimpact with `args` (shell words), capturing stdout and stderr separately.
-  Result run(const std::string& args) const {
+  /// Runs softimpact with `args` (shell words), capturing stdout and stderr separately;
+  /// `prefix`: shell words before it (a ulimit).
+  Result run(const std::string& args, const std::string& prefix = "") const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
     const std::string cmd =
-        fmt::format("'{}' {} >'{}' 2>'{}'", SI_CLI_EXE, args, out.string(), err.string());
+        fmt::format("{}'{}' {} >'{}' 2>'{}'", prefix, SI_CLI_EXE, args, out.string(), err.string());
     const int status = std::system(cmd.c_str());
     Result r;
     r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -307,4 +309,45 @@ TEST_F(CliTest, LineWritesTheGridFieldAlongTheLineOfTheChosenFrame) {
   EXPECT_EQ(frame.rc, 2);
   EXPECT_NE(frame.err.find("the run has 3 (0..2)"), std::string::npos) << frame.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad.csv"));
+}
+
+TEST_F(CliTest, AFullDiskStopsTheRunWithExitFiveNamingTheFileAndKeepsTheFramesReadable) {
+  // ulimit -f 150: no file over 150 kB; the first frames fit, a later one does not.
+  const fs::path out = dir_ / "full";
+  si::Case c = si::io::load_case(fs::path(SI_RESOURCE_DIR) / "cases" / "wilbeck_117_coarse.toml");
+  c.output.frames = true;
+  const fs::path case_file = write("frames.toml", si::io::case_to_toml(c));
+  const Result r =
+      run(fmt::format("run '{}' -o '{}' --threads 1", case_file.string(), out.string()),
+          "ulimit -f 150; "); // sh: 512-byte blocks, 75 kB: histories.csv outgrows it at 0.7 ms
+  EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+  EXPECT_EQ(r.rc, 5) << r.err;
+  EXPECT_NE(r.err.find("write error"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  // Every frame results.pvd lists is there and whole.
+  const si::io::ResultReader reader(out);
+  ASSERT_GE(reader.frames().size(), 1u);
+  for (std::size_t i = 0; i < reader.frames().size(); ++i) EXPECT_NO_THROW(reader.load(i)) << i;
+}
+
+TEST_F(CliTest, SigtermWritesACheckpointExitsFourAndTheRestartEndsAsTheUninterruptedRun) {
+  const std::string case_file = fmt::format("'{}/cases/wilbeck_117_coarse.toml'", SI_RESOURCE_DIR);
+  const fs::path ref = dir_ / "ref", a = dir_ / "a";
+  ASSERT_EQ(run(fmt::format("run {} -o '{}' --threads 1", case_file, ref.string())).rc, 0);
+  // SIGTERM once the first checkpoint (every 0.06 s of wall time) is there.
+  const std::string script = fmt::format(
+      "'{0}' run {1} -o '{2}' --threads 1 --checkpoint-every-min 0.001 >/dev/null 2>&1 & p=$!; "
+      "while [ ! -f '{2}/checkpoint.bin' ]; do sleep 0.02; done; kill -TERM $p; wait $p; "
+      "echo $? > '{2}.rc'",
+      SI_CLI_EXE, case_file, a.string());
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_EQ(slurp(fs::path(a.string() + ".rc")), "4\n");
+  EXPECT_NE(slurp(a / "summary.json").find("cancelled"), std::string::npos);
+  const Result r = run(fmt::format("run --restart '{}' --threads 2", a.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(slurp(ref / "histories.csv"), slurp(a / "histories.csv"));
+  EXPECT_EQ(slurp(ref / "results.pvd"), slurp(a / "results.pvd"));
+  EXPECT_EQ(slurp(ref / "euler_0006.vti"), slurp(a / "euler_0006.vti"));
+  // Restarting a folder without a checkpoint is bad input.
+  EXPECT_EQ(run(fmt::format("run --restart '{}'", (dir_ / "nothing").string())).rc, 2);
 }
