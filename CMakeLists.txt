@@ -13,6 +13,7 @@ endif()
 option(SI_BUILD_GUI "Build the Qt6 desktop app (softimpact-studio)" ON)
 option(SI_BUILD_TESTS "Build the tests" ON)
 option(SI_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(SI_BUILD_FUZZ "Build the libFuzzer targets (clang; cmake --preset fuzz)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -60,6 +61,10 @@ if(SI_BUILD_TESTS)
 endif()
 if(SI_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SI_BUILD_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 # `cmake --build build --target format` formats every C++ source of the tree.

@@ -27,10 +27,17 @@ std::string resources_comment(const si::Case& c) {
   try {
     const auto e = si::driver::estimate_resources(c);
     return fmt::format(
-        "#   resources: {} Euler cells, {} shells, {} coupling points; memory "
-        "about {:.3g} GB (available {:.3g} GB); {} frames, about {:.3g} GB of disk\n",
-        e.cells, e.shells, e.coupling_points, e.memory_bytes / 1e9,
-        si::driver::available_memory_bytes() / 1e9, e.frames, e.disk_bytes / 1e9);
+               "#   resources: {} Euler cells, {} shells, {} coupling points; memory "
+               "about {:.3g} GB (available {:.3g} GB); {} frames, about {:.3g} GB of disk\n",
+               e.cells, e.shells, e.coupling_points, e.memory_bytes / 1e9,
+               si::driver::available_memory_bytes() / 1e9, e.frames, e.disk_bytes / 1e9) +
+           fmt::format("#   time: about {:.0f} cycles (stable steps at the start: Euler {:.3g} us"
+                       "{}), about {:.0f} s on one thread (measured throughput, "
+                       "docs/performance.md)\n",
+                       e.cycles, e.dt_euler_s * 1e6,
+                       e.dt_shell_s > 0 ? fmt::format(", shell {:.3g} us", e.dt_shell_s * 1e6)
+                                        : std::string(),
+                       e.seconds_1thread);
   } catch (const si::InputError& err) {
     return fmt::format("#   resources: not estimated: {}\n", err.what());
   }

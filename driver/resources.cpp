@@ -64,6 +64,30 @@ ResourceEstimate estimate_resources(const Case& c) {
     e.frames = static_cast<std::uint64_t>(std::ceil(t_end / c.run.output_interval_s)) + 1;
   }
   const double cells = static_cast<double>(e.cells), sh = static_cast<double>(e.shells);
+  // Cycles and time: the stable steps at the start (the gelatin's sound speed plus the impact
+  // speed over a cell; the fabric's plate wave speed over an element), the run's end time, and
+  // the measured throughput. An estimate: the steps change as the impact goes on.
+  const auto& gel = c.projectile.resolved;
+  const double c0 = gel.eos.kind == EosKind::gruneisen
+                        ? gel.eos.gruneisen.c_m_s
+                        : std::sqrt(std::max(0.0, gel.eos.polynomial.c[1]) /
+                                    std::max(1e-30, c.projectile.density_kg_m3));
+  e.dt_euler_s = c.run.dt_safety * c.euler.cell_size_m / (c0 + c.projectile.velocity_m_s);
+  const auto& f = c.target.resolved;
+  if (coupled && area > 0)
+    e.dt_shell_s = c.run.dt_safety * std::sqrt(area) /
+                   std::sqrt(f.ea / (f.density_kg_m3 * (1 - f.prba * f.prba)));
+  const bool momentum = coupled && c.run.end_rule == EndRule::momentum;
+  const double t_end = momentum && c.projectile.velocity_m_s > 0
+                           ? kEndMaxTransits * c.projectile.length_m / c.projectile.velocity_m_s
+                           : c.run.end_time_s;
+  const double dt = coupled && e.dt_shell_s > 0 ? e.dt_shell_s : e.dt_euler_s;
+  if (dt > 0) {
+    e.cycles = std::ceil(t_end / dt);
+    const double euler_steps = coupled ? std::max(1.0, std::ceil(dt / e.dt_euler_s)) : 1.0;
+    e.seconds_1thread =
+        cells * e.cycles * euler_steps / (coupled ? kCoupledCellCyclesPerS : kRigidCellCyclesPerS);
+  }
   e.memory_bytes = kBaseBytes + kBytesPerCell * cells + kBytesPerShell * sh +
                    kBytesPerPoint * static_cast<double>(e.coupling_points);
   e.disk_bytes =

@@ -9,13 +9,21 @@
 namespace si::driver {
 
 struct ResourceEstimate {
-  std::uint64_t cells = 0;           ///< Euler cells
-  std::uint64_t shells = 0;          ///< shell elements (0 for a rigid plate)
-  std::uint64_t coupling_points = 0; ///< penalty points (automatic count)
-  std::uint64_t frames = 0;          ///< frames on disk (0 when frames are off)
-  double memory_bytes = 0;           ///< resident memory, upper estimate
-  double disk_bytes = 0;             ///< frames and histories, upper estimate
+  std::uint64_t cells = 0;               ///< Euler cells
+  std::uint64_t shells = 0;              ///< shell elements (0 for a rigid plate)
+  std::uint64_t coupling_points = 0;     ///< penalty points (automatic count)
+  std::uint64_t frames = 0;              ///< frames on disk (0 when frames are off)
+  double memory_bytes = 0;               ///< resident memory, upper estimate
+  double disk_bytes = 0;                 ///< frames and histories, upper estimate
+  double dt_euler_s = 0, dt_shell_s = 0; ///< stable steps at the start (0: no shell)
+  double cycles = 0;                     ///< to the end time (the momentum rule: its latest end)
+  double seconds_1thread = 0;            ///< wall time on one thread, from the measured rates
 };
+
+/// Measured single-thread throughput (docs/performance.md), grid cell-cycles per second: the
+/// rigid-plate run (wilbeck_117: 3.65 M) and the coupled one, shells and coupling included
+/// (plate_154 1.74 M, plate_154_coarse 1.63 M, halfring_center_134_coarse 1.60 M).
+inline constexpr double kRigidCellCyclesPerS = 3.6e6, kCoupledCellCyclesPerS = 1.7e6;
 
 /// Per-item costs behind the estimate, measured on this build (docs/performance.md, "Memory"):
 /// resident 160 MB at 64,061 cells and 414 MB at 494,816 (rigid plate, 2.5 and 5 mm), 243 MB for

@@ -5,6 +5,7 @@
 #include "driver/run.hpp"
 #include "io/case/case_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
@@ -84,6 +85,26 @@ TEST(Resources, LimitsNameTheKeyToChange) {
     EXPECT_EQ(err.key(), "run.output_interval_s");
   }
   EXPECT_NO_THROW(check_resources(w, e, 1e15, 1e15));
+}
+
+// The cycle estimate against measured runs (session 6, 1 thread): plate_154 1,940 cycles to
+// 1.4 ms (shell step 0.72 us), plate_154_coarse 389, wilbeck_117 670 (its Euler step shrinks
+// under the impact's pressure, so the start's step overestimates it).
+TEST(Resources, CycleEstimateFollowsTheStableStepOfTheRun) {
+  const ResourceEstimate p = estimate_resources(shipped("plate_154"));
+  EXPECT_NEAR(p.cycles, 1940, 0.05 * 1940);
+  EXPECT_NEAR(p.dt_shell_s, 0.72e-6, 0.03e-6);
+  EXPECT_NEAR(estimate_resources(shipped("plate_154_coarse")).cycles, 389, 0.05 * 389);
+  const ResourceEstimate w = estimate_resources(shipped("wilbeck_117"));
+  EXPECT_EQ(w.dt_shell_s, 0.0);
+  EXPECT_GT(w.cycles, 670 / 1.6);
+  EXPECT_LT(w.cycles, 670 * 1.1);
+  EXPECT_GT(p.seconds_1thread, 0.5 * 51.4); // measured 51.4 s
+  EXPECT_LT(p.seconds_1thread, 2.0 * 51.4);
+  // Under the momentum rule a coupled run is estimated to its latest end, 6 l / V0.
+  Case m = shipped("plate_154");
+  m.run.end_rule = EndRule::momentum;
+  EXPECT_NEAR(estimate_resources(m).cycles, std::ceil(6 * 0.127 / 154 / p.dt_shell_s), 1);
 }
 
 } // namespace
