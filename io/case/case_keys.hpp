@@ -84,6 +84,8 @@ template <class... F>
 struct Overload : F... {
   using F::operator()...;
 };
+template <class... F>
+Overload(F...) -> Overload<F...>; // clang 14 has no aggregate deduction (the fuzz build)
 
 /// Every key, in the order of case_to_toml (sections run, projectile, target, target.springs,
 /// euler, coupling, output; keys as the reader reads them).
