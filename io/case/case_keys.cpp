@@ -27,8 +27,8 @@ constexpr FieldAccess field(L) {
     return EnumRef{[](const Case& c) { return static_cast<int>(L{}(c)); },
                    [](Case& c, int v) { L{}(c) = static_cast<T>(v); }};
   else
-    return FieldRef<T>{static_cast<T& (*)(Case&)>(L{}),
-                       static_cast<const T& (*)(const Case&)>(L{})};
+    return FieldRef<T>{[](Case& c) -> T& { return L{}(c); },
+                       [](const Case& c) -> const T& { return L{}(c); }};
 }
 // One lambda per field; the macro only spares writing the lambda's frame 50 times.
 #define SI_FIELD(member) field([](auto& c) -> auto& { return c.member; })
