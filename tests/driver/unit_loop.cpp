@@ -66,7 +66,8 @@ LoopOutcome run(Stepper& s, LoopPlan plan, Counts& n, RunObserver& obs,
                           ++n.frames;
                           n.frame_times.push_back(s.time());
                         },
-                        std::move(end_now)});
+                        std::move(end_now),
+                        {}});
 }
 
 TEST(TimeLoop, ClippingStepperLandsOnEveryOutputAndTheEnd) {
