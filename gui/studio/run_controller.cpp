@@ -42,6 +42,8 @@ public:
     emit owner_->log(static_cast<int>(level), QString::fromStdString(message));
   }
   bool cancel_requested() override { return shared_->cancel.load(); }
+  /// Cancel keeps a checkpoint (`softimpact run --restart DIR` goes on from it).
+  bool checkpoint_requested() override { return shared_->cancel.load(); }
 
 private:
   RunController* owner_;

@@ -1,5 +1,6 @@
 // The whole window, driven through its actions like a user would: open a case, run it to the
 // end, read the view's pixels and the plots, cancel a run, reject a bad field, export, compare.
+#include "driver/checkpoint.hpp"
 #include "io/results/history_io.hpp"
 #include "render/colour_maps.hpp"
 #include "render/renderer.hpp"
@@ -385,6 +386,10 @@ TEST_F(SolverApp, CancelStopsTheSolverAndKeepsAReadableFolder) {
   ASSERT_TRUE(w->open_result(QString::fromStdString(w->current_run_dir().string())));
   EXPECT_EQ(w->results()->frame_count(), frames);
   EXPECT_GT(w->plots()->series_points("wall_force"), 1);
+  // Cancel keeps a checkpoint of the state it stopped at, sound and of this folder's case.
+  const fs::path ck = w->current_run_dir() / si::driver::kCheckpointFile;
+  ASSERT_TRUE(fs::exists(ck));
+  EXPECT_NO_THROW(si::io::CheckpointReader{ck});
 }
 
 TEST_F(SolverApp, CoupledPlateRunShowsTheShellInDamageColours) {
