@@ -1,7 +1,11 @@
 // The whole window, driven through its actions like a user would: open a case, run it to the
 // end, read the view's pixels and the plots, cancel a run, reject a bad field, export, compare.
+#include "../render/synthetic_frames.hpp"
 #include "driver/checkpoint.hpp"
+#include "io/case/file_util.hpp"
 #include "io/results/history_io.hpp"
+#include "io/results/results_reader.hpp"
+#include "io/results/results_writer.hpp"
 #include "render/colour_maps.hpp"
 #include "render/renderer.hpp"
 #include "studio/case_form.hpp"
@@ -21,12 +25,15 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QTest>
 #include <QWheelEvent>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
 
 namespace fs = std::filesystem;
@@ -411,4 +418,66 @@ TEST_F(SolverApp, CoupledPlateRunShowsTheShellInDamageColours) {
   const int total = im.width() * im.height();
   EXPECT_GT(damage_pixels(im, panel->view()->colour_bar_box(), 0.0, 1.0), total / 20);
   EXPECT_GT(w->plots()->series_points("contact_force"), 3);
+}
+
+TEST_F(App, ADamagedResultFolderIsAnErrorInTheLogNotACrash) {
+  // A sound folder of two synthetic frames, then three ways of breaking a copy of it.
+  const fs::path base = fs::path(SI_BINARY_DIR) / "test_tmp" / "gui_damaged";
+  fs::remove_all(base);
+  const fs::path good = base / "good";
+  {
+    si::io::ResultWriter wr(good);
+    wr.write_frame(si::test::synthetic_frame(0.0));
+    wr.write_frame(si::test::synthetic_frame(2.5e-4));
+  }
+  ASSERT_TRUE(w->open_result(QString::fromStdString(good.string())));
+  ASSERT_EQ(w->results()->frame_count(), 2);
+  const auto broken = [&](const std::string& name, const std::function<void(const fs::path&)>& f) {
+    const fs::path d = base / name;
+    fs::copy(good, d, fs::copy_options::recursive);
+    f(d);
+    return d;
+  };
+  const std::vector<fs::path> bad = {
+      broken("garbage_pvd",
+             [](const fs::path& d) { si::io::write_file_atomic(d / "results.pvd", "<VTK"); }),
+      broken("missing_frame", [](const fs::path& d) { fs::remove(d / "shell_0001.vtu"); }),
+      broken("truncated_frame",
+             [](const fs::path& d) {
+               const std::string b = si::io::read_file(d / "shell_0001.vtu");
+               si::io::write_file_atomic(d / "shell_0001.vtu", b.substr(0, b.size() / 3));
+             }),
+  };
+  for (const fs::path& d : bad) {
+    SCOPED_TRACE(d.filename().string());
+    w->log_pane()->clear();
+    EXPECT_FALSE(w->open_result(QString::fromStdString(d.string())));
+    EXPECT_FALSE(w->log_pane()->toPlainText().isEmpty()) << "the error is in the log";
+    EXPECT_EQ(w->results()->frame_count(), 2) << "the results shown before stay";
+  }
+  // The window still works.
+  EXPECT_TRUE(w->open_result(QString::fromStdString(good.string())));
+}
+
+TEST_F(SolverApp, ClosingTheWindowDuringARunCancelsItAndLeavesAReadableFolder) {
+  w->case_form()->field("run.end_time_s")->setProperty("value", 5.212); // ~10 s of run
+  w->case_form()->field("output.frames")->setProperty("checked", true);
+  int arrived = 0;
+  QObject::connect(w->controller(), &RunController::frame, w.get(), [&] { ++arrived; });
+  action(*w, "actionRun")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return arrived >= 2; }, 60000));
+  const fs::path dir = w->current_run_dir();
+  QElapsedTimer clock;
+  clock.start();
+  w->close();
+  w.reset(); // the controller cancels and joins the solver
+  std::printf("closed during a run: the window went in %lld ms\n",
+              static_cast<long long>(clock.elapsed()));
+  EXPECT_LT(clock.elapsed(), 5000);
+  const si::io::ResultReader reader(dir);
+  EXPECT_GE(reader.frames().size(), 2u);
+  for (std::size_t i = 0; i < reader.frames().size(); ++i) EXPECT_NO_THROW(reader.load(i)) << i;
+  EXPECT_TRUE(fs::exists(dir / "histories.csv"));
+  EXPECT_TRUE(fs::exists(dir / si::driver::kCheckpointFile));
+  w = std::make_unique<MainWindow>(); // for the fixture's tear-down
 }
