@@ -53,8 +53,8 @@ void write_checkpoint(const std::filesystem::path& file, const std::string& case
   w.finish(file);
 }
 
-Resume read_checkpoint(const std::filesystem::path& file, const std::string& case_text, Run& run) {
-  io::CheckpointReader r(file);
+Resume read_checkpoint(io::CheckpointReader& r, const std::string& case_text, Run& run) {
+  const std::filesystem::path& file = r.file();
   std::string text;
   r("case", text);
   if (text != case_text)

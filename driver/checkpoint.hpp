@@ -29,8 +29,8 @@ struct Resume {
 void write_checkpoint(const std::filesystem::path& file, const std::string& case_text, Run& run,
                       double next_out_s, double wall_s, const io::ResultWriter* writer);
 
-/// Reads `file` into `run` (built from the same case). io::CheckpointError when the file is of
-/// another version, damaged, or of another case than `case_text`.
-Resume read_checkpoint(const std::filesystem::path& file, const std::string& case_text, Run& run);
+/// Reads the checkpoint `r` opened into `run` (built from the same case). io::CheckpointError
+/// when the file is of another version, damaged, or of another case than `case_text`.
+Resume read_checkpoint(io::CheckpointReader& r, const std::string& case_text, Run& run);
 
 } // namespace si::driver

@@ -4,7 +4,6 @@
 #include "io/case/case_file.hpp"
 
 #include <fmt/core.h>
-#include <omp.h>
 
 namespace si::driver {
 
@@ -15,19 +14,19 @@ RunResult run_any(const Case& c, const std::filesystem::path& out_dir, RunObserv
 
 namespace {
 
-/// The newest checkpoint of `dir` that reads as sound (its header and checksum).
-std::filesystem::path usable_checkpoint(const std::filesystem::path& dir, RunObserver& obs) {
+/// A reader of the newest checkpoint of `dir` that is sound (its header and checksum: read once,
+/// here); the previous one when the newest is damaged.
+io::CheckpointReader usable_checkpoint(const std::filesystem::path& dir, RunObserver& obs) {
   const auto newest = dir / kCheckpointFile;
   auto prev = newest;
   prev += ".prev";
   try {
-    io::CheckpointReader check(newest);
-    return newest;
+    return io::CheckpointReader(newest);
   } catch (const io::CheckpointError& e) {
     if (!std::filesystem::exists(prev)) throw;
-    io::CheckpointReader check(prev); // throws when that one is unusable too
+    io::CheckpointReader r(prev); // throws when that one is unusable too
     obs.on_log(LogLevel::warning, std::string(e.what()) + "; restarting from " + prev.string());
-    return prev;
+    return r;
   }
 }
 
@@ -36,15 +35,15 @@ std::filesystem::path usable_checkpoint(const std::filesystem::path& dir, RunObs
 RunResult restart_run(const std::filesystem::path& run_dir, RunObserver& obs, int threads) {
   Case c = io::load_case((run_dir / "case.toml").string());
   if (threads > 0) c.run.threads = threads;
-  const auto file = usable_checkpoint(run_dir, obs);
-  if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
-  const int nthreads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
-  std::unique_ptr<Run> run =
-      c.target.kind == TargetKind::rigid_plate ? make_rigid_plate_run(c) : make_coupled_run(c, obs);
-  omp_set_num_threads(nthreads); // Gmsh may have changed it
-  const Resume resume = read_checkpoint(file, checkpoint_case_text(c), *run);
-  obs.on_log(LogLevel::info, fmt::format("restarted from {} at cycle {}, t = {:.6e} s",
-                                         file.string(), run->cycle(), run->history_time()));
+  io::CheckpointReader reader = usable_checkpoint(run_dir, obs);
+  auto run = prepare_run(c, run_dir, [&] {
+    return c.target.kind == TargetKind::rigid_plate ? make_rigid_plate_run(c)
+                                                    : make_coupled_run(c, obs);
+  });
+  const Resume resume = read_checkpoint(reader, checkpoint_case_text(c), *run);
+  obs.on_log(LogLevel::info,
+             fmt::format("restarted from {} at cycle {}, t = {:.6e} s", reader.file().string(),
+                         run->cycle(), run->history_time()));
   return run_with_outputs(*run, c, run_dir, obs, true, &resume);
 }
 
