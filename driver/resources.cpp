@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
 
 namespace si::driver {
 
@@ -33,6 +34,36 @@ std::pair<std::uint64_t, double> shell_count(const TargetConfig& t) {
 
 std::string gib(double bytes) {
   return fmt::format("{:.2f} GiB", bytes / (1024.0 * 1024 * 1024));
+}
+
+/// The key that sets the Euler step when it is out of scale: the gelatin's sound speed (from its
+/// density and EOS) when that is far above any real soft projectile's, else the cell size.
+const char* euler_step_key(const Case& c, const ResourceEstimate& e) {
+  const double speed = c.run.dt_safety * c.euler.cell_size_m / std::max(1e-300, e.dt_euler_s);
+  return speed > 2e4 ? "projectile.density_kg_m3" : "euler.cell_size_m";
+}
+
+void check_stepping(const Case& c, const ResourceEstimate& e) {
+  if (e.dt_shell_s > 0 && e.dt_euler_s > 0 && e.dt_shell_s / e.dt_euler_s > kMaxEulerSubSteps)
+    throw InputError(
+        c.source_file, 0, euler_step_key(c, e),
+        fmt::format("the Euler step ({:.3g} s, cell size / (sound speed + impact speed), the sound "
+                    "speed {:.3g} m/s) is {:.3g} times shorter than the shell step ({:.3g} s): "
+                    "each cycle would take that many Euler sub-steps (limit {:.0f}); check the "
+                    "projectile's density and EOS, or the cell size",
+                    e.dt_euler_s,
+                    c.run.dt_safety * c.euler.cell_size_m / e.dt_euler_s -
+                        c.projectile.velocity_m_s,
+                    e.dt_shell_s / e.dt_euler_s, e.dt_shell_s, kMaxEulerSubSteps));
+  if (e.cycles > kMaxCycles) {
+    const bool gelatin = std::string_view(euler_step_key(c, e)) == "projectile.density_kg_m3";
+    throw InputError(c.source_file, 0, gelatin ? "projectile.density_kg_m3" : "run.end_time_s",
+                     fmt::format("the run would take about {:.3g} cycles (a stable step of {:.3g} "
+                                 "s to the end; limit {:.0g}): check the end time, the "
+                                 "projectile's density and EOS, or the cell size",
+                                 e.cycles, e.dt_shell_s > 0 ? e.dt_shell_s : e.dt_euler_s,
+                                 kMaxCycles));
+  }
 }
 
 } // namespace
@@ -107,6 +138,7 @@ double available_memory_bytes() {
 
 void check_resources(const Case& c, const ResourceEstimate& e, double memory_bytes,
                      double disk_bytes) {
+  check_stepping(c, e);
   if (e.memory_bytes > memory_bytes) {
     const bool shells_dominate = kBytesPerShell * static_cast<double>(e.shells) >
                                  kBytesPerCell * static_cast<double>(e.cells);

@@ -29,6 +29,12 @@ inline constexpr double kRigidCellCyclesPerS = 3.6e6, kCoupledCellCyclesPerS = 1
 /// resident 160 MB at 64,061 cells and 414 MB at 494,816 (rigid plate, 2.5 and 5 mm), 243 MB for
 /// the paper's plate (184,512 cells, 10,000 shells) and 302 MB at 40,000 shells; frames of
 /// 12 B a cell and 276 B a shell (zlib), rounded up.
+/// Limits on the stepping the estimate foresees: a coupled cycle takes ceil(dt_shell / dt_euler)
+/// Euler sub-steps (a gelatin sound speed a million times too high made that 1e6 per cycle: the
+/// run never ends); a run to its end takes `cycles`. Both are far above every real case (the
+/// shipped cases: at most 4 sub-steps and 11,000 cycles).
+inline constexpr double kMaxEulerSubSteps = 1000, kMaxCycles = 1e8;
+
 inline constexpr double kBaseBytes = 1.5e8, kBytesPerCell = 700, kBytesPerShell = 2500,
                         kBytesPerPoint = 100, kFrameBytesPerCell = 16, kFrameBytesPerShell = 300;
 
@@ -39,7 +45,8 @@ ResourceEstimate estimate_resources(const Case& c);
 double available_memory_bytes();
 
 /// Throws InputError (the case file, the key to change, the estimate and the limit) when the
-/// estimate exceeds `memory_bytes` or `disk_bytes`. Call it before the run folder is made.
+/// estimate exceeds `memory_bytes` or `disk_bytes`, or the stepping limits above. Call it before
+/// the run folder is made.
 void check_resources(const Case& c, const ResourceEstimate& e, double memory_bytes,
                      double disk_bytes);
 

@@ -370,7 +370,7 @@ void CoupledStepper::step(double dt_limit) {
     euler_.step(dte);
     const auto& f = coupling_.last_force();
     for (int k = 0; k < 3; ++k) imp[k] += f[k] * dte;
-    if (++guard > 100000)
+    if (++guard > 10000) // the up-front limit is 1000 (driver/resources.hpp)
       throw SolverError("coupling: the Euler solver cannot catch up with the shell at t = " +
                         std::to_string(euler_.time()) + " s");
   }

@@ -4,3 +4,6 @@ si_module_tests(driver LIBS si::driver)
 # The probe-farm test starts `softimpact run` child processes.
 target_compile_definitions(si_tests_driver_unit PRIVATE SI_CLI_EXE="$<TARGET_FILE:softimpact>")
 add_dependencies(si_tests_driver_unit softimpact)
+# The mutant-run test shares the io tests' case mutations.
+target_sources(si_tests_driver_unit PRIVATE ${PROJECT_SOURCE_DIR}/tests/io/support_mutation.cpp)
+target_include_directories(si_tests_driver_unit PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)

@@ -107,5 +107,31 @@ TEST(Resources, CycleEstimateFollowsTheStableStepOfTheRun) {
   EXPECT_NEAR(estimate_resources(m).cycles, std::ceil(6 * 0.127 / 154 / p.dt_shell_s), 1);
 }
 
+// A gelatin sound speed out of scale (density 1e-9 kg/m^3: c0 = 1.5e9 m/s) made each coupled
+// cycle take about 1e6 Euler sub-steps, and the run never ended (found by the mutant-run test).
+// It is refused up front, naming the density, and so is a rigid-plate run of 1e9 cycles.
+TEST(Resources, AnEulerStepOutOfScaleIsRefusedBeforeAnyWork) {
+  Case ring = shipped("halfring_side_130_coarse");
+  ring.projectile.density_kg_m3 = 1e-9;
+  const ResourceEstimate e = estimate_resources(ring);
+  EXPECT_GT(e.dt_shell_s / e.dt_euler_s, 1e5);
+  // Asserted directly first: without the check run_any would not return.
+  ASSERT_THROW(check_resources(ring, e, 1e15, 1e15), InputError);
+  EXPECT_EQ(refuse(ring, "sound_speed"),
+            std::make_pair(std::string("projectile.density_kg_m3"), true));
+  Case w = shipped("wilbeck_117_coarse");
+  w.projectile.density_kg_m3 = 1e-9;
+  EXPECT_GT(estimate_resources(w).cycles, kMaxCycles);
+  ASSERT_THROW(check_resources(w, estimate_resources(w), 1e15, 1e15), InputError);
+  EXPECT_EQ(refuse(w, "cycles"), std::make_pair(std::string("projectile.density_kg_m3"), true));
+  Case long_run = shipped("wilbeck_117_coarse");
+  long_run.run.end_time_s = 1e3;
+  EXPECT_EQ(refuse(long_run, "end_time"), std::make_pair(std::string("run.end_time_s"), true));
+  // Every shipped case is far inside both limits.
+  for (const char* name : {"plate_154", "halfring_center_134", "plate_springs_154", "wilbeck_250"})
+    EXPECT_NO_THROW(check_resources(shipped(name), estimate_resources(shipped(name)), 1e15, 1e15))
+        << name;
+}
+
 } // namespace
 } // namespace si::driver
