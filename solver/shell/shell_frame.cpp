@@ -60,6 +60,14 @@ void ShellSolver::fill_frame(ShellFrame& f) const {
     }
     ero.values[e] = S.eroded()[e];
   }
+  // In-plane strain of each through-thickness point, element frame (exx, eyy, gxy engineering):
+  // what the erosion measures are computed from, so any measure can be evaluated from a frame.
+  for (int k = 0; k < npt_; ++k) {
+    FieldArray a{"strain_ip" + std::to_string(k + 1), "1", 3, std::vector<double>(3 * ne)};
+    for (std::size_t e = 0; e < ne; ++e)
+      for (int c = 0; c < 3; ++c) a.values[3 * e + c] = S.point_strains()[3 * (e * npt_ + k) + c];
+    layer.push_back(std::move(a));
+  }
   for (auto& m : mean) f.cell_fields.push_back(std::move(m));
   f.cell_fields.push_back(std::move(dmean));
   for (auto& l : layer) f.cell_fields.push_back(std::move(l));

@@ -7,3 +7,8 @@ add_dependencies(si_tests_driver_unit softimpact)
 # The mutant-run test shares the io tests' case mutations.
 target_sources(si_tests_driver_unit PRIVATE ${PROJECT_SOURCE_DIR}/tests/io/support_mutation.cpp)
 target_include_directories(si_tests_driver_unit PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+# 1,000 mutants run (label fuzz, outside the default set: about 5 minutes).
+add_test(NAME si_driver_mutants_1000
+         COMMAND si_tests_driver_unit --gtest_filter=CaseMutants.*)
+set_tests_properties(si_driver_mutants_1000 PROPERTIES LABELS fuzz ENVIRONMENT SI_MUTANTS=1000
+                                                       TIMEOUT 3600)

@@ -1,16 +1,20 @@
 // Mutated case files that load are run (issue 13: "mutated cases are read, not run" was the gap).
-// 200 mutants of the coarse shipped cases (support_mutation.hpp), each run for 3 cycles into its
-// own folder. Each one ends in one of three clear ways: the 3 cycles with finite histories; an
-// InputError naming the file and a line or key, before anything is written (no folder); or a
-// SolverError that says why, with a summary of status "failed" in the folder. Never another
-// exception, a crash, or a hang (each mutant is timed). Deterministic (fixed seed).
+// 200 mutants of the coarse shipped cases (SI_MUTANTS in the environment sets another count:
+// the ctest `mutants_1000` under label `fuzz` runs 1,000) (support_mutation.hpp), each run for 3
+// cycles into its own folder. Each one ends in one of three clear ways: the 3 cycles with finite
+// histories; an InputError naming the file and a line or key, before anything is written (no
+// folder); or a SolverError that says why, with a summary of status "failed" in the folder. Never
+// another exception, a crash, or a hang (each mutant is timed). Deterministic (fixed seed).
 #include "core/error.hpp"
+#include "driver/resources.hpp"
 #include "driver/run.hpp"
 #include "io/case/case_file.hpp"
 #include "support_mutation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -39,7 +43,9 @@ TEST(CaseMutants, EveryMutantThatLoadsRunsOrStopsWithAClearError) {
   int unread = 0, ran = 0, refused = 0, stopped = 0;
   double slowest_s = 0;
   std::string slowest;
-  for (int n = 0; n < 200; ++n) {
+  const char* env = std::getenv("SI_MUTANTS");
+  const int count = env ? std::max(1, std::atoi(env)) : 200;
+  for (int n = 0; n < count; ++n) {
     const auto& [name, text] = seeds[rng() % seeds.size()];
     const std::string mutated = test::mutate_case_text(text, rng);
     const std::string file = "mutant_" + std::to_string(n) + "_" + name;
@@ -53,6 +59,17 @@ TEST(CaseMutants, EveryMutantThatLoadsRunsOrStopsWithAClearError) {
     c.run.max_cycles = 3;
     c.run.threads = 1;
     const fs::path dir = root / std::to_string(n);
+    // A legal but big mutant (a 7 m lateral margin: 7.4e6 cells) takes long; the bound follows
+    // the run's own estimate (3 of its cycles, 20x over, and the set-up of its cells).
+    double limit_s = 30.0;
+    try {
+      const ResourceEstimate est = estimate_resources(c);
+      const double extra = (est.cycles > 0 ? 20.0 * 3.0 * est.seconds_1thread / est.cycles : 0.0) +
+                           1e-5 * static_cast<double>(est.cells);
+      if (std::isfinite(extra)) limit_s += extra; // inf / inf for a case the check refuses
+
+    } catch (const InputError&) {
+    }
     Quiet obs;
     const auto t0 = std::chrono::steady_clock::now();
     try {
@@ -81,12 +98,12 @@ TEST(CaseMutants, EveryMutantThatLoadsRunsOrStopsWithAClearError) {
     if (s > slowest_s) slowest_s = s, slowest = file;
     // 3 cycles of a coarse case take well under a second; the hang this test found (a gelatin
     // sound speed 1e6 times too high: 1e6 Euler sub-steps a cycle) did not end at all.
-    EXPECT_LT(s, 30.0) << file << " took " << s << " s for 3 cycles:\n" << mutated;
+    EXPECT_LT(s, limit_s) << file << " took " << s << " s for 3 cycles:\n" << mutated;
   }
-  std::printf("200 mutants: %d not read, %d ran 3 cycles, %d refused before writing, %d stopped "
+  std::printf("%d mutants: %d not read, %d ran 3 cycles, %d refused before writing, %d stopped "
               "with a SolverError; slowest %.2f s (%s)\n",
-              unread, ran, refused, stopped, slowest_s, slowest.c_str());
-  EXPECT_GT(ran, 30);
+              count, unread, ran, refused, stopped, slowest_s, slowest.c_str());
+  EXPECT_GT(ran, count / 7);
   fs::remove_all(root);
 }
 

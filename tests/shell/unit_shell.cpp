@@ -311,6 +311,47 @@ TEST(ShellUnit, FrameHasTheDocumentedFields) {
   EXPECT_NE(h.find("energy_error"), nullptr);
 }
 
+// The per-point strain fields are the state's total strains (element frame), layer by layer: a
+// stretch rate with a bending rate about y gives exx linear through the thickness (the
+// fields strain_ip1 .. strain_ip3 at the bottom, middle and top points), eyy and gxy zero.
+TEST(ShellUnit, FrameStrainFieldsAreThePointStrainsLayerByLayer) {
+  ShellMesh mesh = structured_rectangle(0, 0, 0.2, 0.1, 4, 2);
+  ShellSolver s(mesh, section(0.004, 3), steel(), {});
+  test::NodeArrays na = test::nodes_of(s);
+  const double a = 2.0, k = 50.0; // 1/s stretch rate, 1/(m s) curvature rate
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    na.vx[n] = a * na.x[n];
+    na.vz[n] = -0.5 * k * na.x[n] * na.x[n];
+    na.wy[n] = k * na.x[n]; // the rotation that keeps the normals normal (Kirchhoff)
+  }
+  test::put_nodes(s, na);
+  const double dt = 1e-6;
+  s.compute_forces(dt);
+  ShellFrame f;
+  s.fill_frame(f);
+  const FieldArray* ip[3] = {nullptr, nullptr, nullptr};
+  for (const auto& c : f.cell_fields)
+    for (int l = 0; l < 3; ++l)
+      if (c.name == "strain_ip" + std::to_string(l + 1)) ip[l] = &c;
+  for (int l = 0; l < 3; ++l) {
+    ASSERT_NE(ip[l], nullptr) << l;
+    ASSERT_EQ(ip[l]->components, 3);
+    ASSERT_EQ(ip[l]->values.size(), 3 * s.num_elements());
+  }
+  const auto ps = s.state().point_strains();
+  for (std::size_t e = 0; e < s.num_elements(); ++e)
+    for (int l = 0; l < 3; ++l)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(ip[l]->values[3 * e + c], ps[3 * (3 * e + l) + c]) << e << " " << l << " " << c;
+  // Middle point: the stretch alone; the outer two differ by the bending, symmetrically.
+  const double mid = ip[1]->values[0], bot = ip[0]->values[0], top = ip[2]->values[0];
+  EXPECT_NEAR(mid, a * dt, 1e-3 * a * dt);
+  EXPECT_GT(std::abs(top - bot), 0.01 * a * dt);
+  EXPECT_NEAR(0.5 * (top + bot), mid, 1e-6 * a * dt);
+  EXPECT_NEAR(ip[1]->values[1], 0.0, 1e-3 * a * dt);
+  EXPECT_NEAR(ip[1]->values[2], 0.0, 1e-3 * a * dt);
+}
+
 TEST(ShellUnit, MovingDecayingPressurePatch) {
   // Nodes held: the summed pressure force is p0 exp(-t / tau) times the area of the elements
   // whose centre lies within the radius of the moving centre c(t) = c0 + v t, along -z.
