@@ -28,7 +28,8 @@ inline constexpr double kRigidCellCyclesPerS = 3.6e6, kCoupledCellCyclesPerS = 1
 /// Per-item costs behind the estimate, measured on this build (docs/performance.md, "Memory"):
 /// resident 160 MB at 64,061 cells and 414 MB at 494,816 (rigid plate, 2.5 and 5 mm), 243 MB for
 /// the paper's plate (184,512 cells, 10,000 shells) and 302 MB at 40,000 shells; frames of
-/// 12 B a cell and 276 B a shell (zlib), rounded up.
+/// 12 B a cell and 276 B a shell (zlib), rounded up; the per-point strains (strain_ip<k>,
+/// 2026-12-17) made a shell frame 1.51 x larger (plate_154_coarse, frame 10: 110,508 -> 166,940 B).
 /// Limits on the stepping the estimate foresees: a coupled cycle takes ceil(dt_shell / dt_euler)
 /// Euler sub-steps (a gelatin sound speed a million times too high made that 1e6 per cycle: the
 /// run never ends); a run to its end takes `cycles`. Both are far above every real case (the
@@ -36,7 +37,7 @@ inline constexpr double kRigidCellCyclesPerS = 3.6e6, kCoupledCellCyclesPerS = 1
 inline constexpr double kMaxEulerSubSteps = 1000, kMaxCycles = 1e8;
 
 inline constexpr double kBaseBytes = 1.5e8, kBytesPerCell = 700, kBytesPerShell = 2500,
-                        kBytesPerPoint = 100, kFrameBytesPerCell = 16, kFrameBytesPerShell = 300;
+                        kBytesPerPoint = 100, kFrameBytesPerCell = 16, kFrameBytesPerShell = 460;
 
 /// The estimate for `c`; InputError for a grid outside its limits (cell size, 4e8 cells).
 ResourceEstimate estimate_resources(const Case& c);
