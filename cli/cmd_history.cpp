@@ -45,15 +45,17 @@ void add_history_command(CLI::App& app) {
     s.label = fmt::format("{} {}", element ? "element" : "node", hist.id);
     s.colour = render::series_colour(0);
     for (std::size_t i = 0; i < hist.time_s.size(); ++i) {
-      s.x.push_back(hist.time_s[i] * 1e3);
+      s.x.push_back(hist.time_s[i]);
       s.y.push_back(hist.value[i]);
     }
     s.points = hist.time_s.size() == 1; // one frame: a marker, a line needs two points
     render::PlotSpec spec;
     spec.title = fmt::format("{}: {} of {} {}", io::read_run_info(reader.directory()).case_name,
                              hist.column, element ? "element" : "node", hist.id);
-    spec.x_label = "time [ms]";
-    spec.y_label = fmt::format("{} [{}]", hist.column, hist.unit);
+    spec.x_label = "time";
+    spec.x_unit = "s";
+    spec.y_label = hist.column;
+    spec.y_unit = hist.unit;
     spec.series.push_back(std::move(s));
     write_plot_png(spec, opt->png, size);
   });

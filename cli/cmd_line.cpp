@@ -78,13 +78,15 @@ void add_line_command(CLI::App& app) {
     s.label = fmt::format("t = {:.4g} ms", f.time * 1e3);
     s.colour = render::series_colour(0);
     for (std::size_t i = 0; i < prof.arc_m.size(); ++i)
-      if (prof.valid[i]) s.x.push_back(prof.arc_m[i] * 1e3), s.y.push_back(prof.value[i]);
+      if (prof.valid[i]) s.x.push_back(prof.arc_m[i]), s.y.push_back(prof.value[i]);
     render::PlotSpec spec;
     spec.title = fmt::format("{}: {} along ({:.3g}, {:.3g}, {:.3g}) -> ({:.3g}, {:.3g}, {:.3g}) m",
                              io::read_run_info(reader.directory()).case_name, prof.column, p0[0],
                              p0[1], p0[2], p1[0], p1[1], p1[2]);
-    spec.x_label = "distance along the line [mm]";
-    spec.y_label = fmt::format("{} [{}]", prof.column, prof.unit);
+    spec.x_label = "distance along the line";
+    spec.x_unit = "m";
+    spec.y_label = prof.column;
+    spec.y_unit = prof.unit;
     spec.series.push_back(std::move(s));
     write_plot_png(spec, opt->png, size);
   });

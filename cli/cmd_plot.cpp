@@ -1,5 +1,7 @@
-// softimpact plot RUN_DIR [-o DIR]: PNG plots of histories.csv (force, P_N vs t_N with Wilbeck's
-// theory, boundary reactions, energy balance), rendered off-screen; works with no DISPLAY.
+// softimpact plot RUN_DIR [-o DIR] [--format png,svg,csv]: plots of histories.csv (force, P_N vs
+// t_N with Wilbeck's theory, boundary reactions, the energy balance one chart per term) with SI
+// prefixes and round ticks, rendered off-screen to PNG and SVG, and each chart's data as CSV;
+// works with no DISPLAY.
 // softimpact plot RUN_DIR RUN_DIR... : the runs' contact forces and reactions on common axes.
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -21,16 +23,22 @@ void add_plot_command(CLI::App& app) {
     std::vector<std::string> run_dirs, labels;
     std::string out_dir;
     std::string size = "1000x650";
+    std::vector<std::string> formats{"png"};
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("plot", "PNG plots of a run's histories (force, P_N vs t_N, "
-                                         "reactions, energy); no display needed");
+  auto* cmd =
+      app.add_subcommand("plot", "plots of a run's histories (force, P_N vs t_N, reactions, "
+                                 "energy balance) as PNG, SVG, CSV; no display needed");
   cmd->add_option("RUN_DIR", opt->run_dirs,
                   "result folder of a run; several: their forces and reactions compared")
       ->required();
   cmd->add_option("-o,--output", opt->out_dir,
                   "folder for the PNGs (default the first RUN_DIR's images)");
   cmd->add_option("--size", opt->size, "image size WxH")->capture_default_str();
+  cmd->add_option("--format", opt->formats,
+                  "what to write per chart, comma-separated: png, svg, csv (default png)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"png", "svg", "csv"}));
   cmd->add_option("--labels", opt->labels,
                   "curve labels of compared runs, one per RUN_DIR (default the folder names)")
       ->delimiter(',');
@@ -65,11 +73,14 @@ void add_plot_command(CLI::App& app) {
     const fs::path out = opt->out_dir.empty() ? first / "images" : fs::path(opt->out_dir);
     fs::create_directories(out);
     render::DisplayGuard display;
-    for (const auto& [stem, spec] : plots) {
-      const fs::path file = out / (stem + ".png");
-      render::render_plot(spec, w, h).save_png(file.string());
-      fmt::print("{}\n", file.string());
-    }
+    for (const auto& [stem, spec] : plots)
+      for (const std::string& format : opt->formats) {
+        const fs::path file = out / (stem + "." + format);
+        if (format == "png") render::render_plot(spec, w, h).save_png(file.string());
+        if (format == "svg") render::write_plot_svg(spec, file, w, h);
+        if (format == "csv") render::write_plot_csv(spec, file);
+        fmt::print("{}\n", file.string());
+      }
   });
 }
 

@@ -1,11 +1,14 @@
 // softimpact render RUN_DIR: damage or displacement fringes on the deformed target with the
 // gelatin's 0.5 volume-fraction surface, off-screen to PNG; starts a private Xvfb with no DISPLAY.
+// --animate -o impact.ogv|.mp4|.gif: every frame into a movie, on one colour range.
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/results/results_reader.hpp"
 #include "output_util.hpp"
+#include "render/movie.hpp"
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +28,22 @@ std::string default_field(const Frame& f) {
   for (const auto& a : f.shell->cell_fields)
     if (a.name == "damage_mean") return a.name;
   return f.shell->cell_fields.empty() ? "" : f.shell->cell_fields.front().name;
+}
+
+/// The fringe of a frame: --field (or the default) on the shell; in the section view a field of
+/// the Euler grid alone (pressure, density) colours the gelatin's cut face instead.
+void choose_field(render::SceneOptions& scene, const Frame& frame, const std::string& field,
+                  bool given) {
+  scene.field = given ? field : default_field(frame);
+  scene.section_field.clear();
+  if (!given || scene.view != render::View::section || !frame.grid || field.empty()) return;
+  auto in = [&](const std::vector<FieldArray>& list) {
+    return std::any_of(list.begin(), list.end(), [&](const auto& a) { return a.name == field; });
+  };
+  if (frame.shell && (in(frame.shell->cell_fields) || in(frame.shell->point_fields))) return;
+  if (!in(frame.grid->cell_fields)) return; // the renderer names the fields there are
+  scene.section_field = field;
+  scene.field.clear();
 }
 
 std::optional<std::pair<double, double>> parse_range(const std::string& text) {
@@ -51,7 +70,9 @@ std::optional<std::pair<double, double>> parse_range(const std::string& text) {
 
 struct RenderOptions {
   std::string run_dir, field, view = "iso", size = "1600x1200", output, sequence, range;
-  double deform_scale = 1.0;
+  double deform_scale = 1.0, fps = 10.0;
+  bool animate = false;
+  int strip = 0;
   int frame = -1;
   double time = -1;
   int component = -1;
@@ -62,7 +83,7 @@ struct RenderOptions {
 std::vector<std::size_t> selected_frames(const io::ResultReader& reader, const RenderOptions& o) {
   const std::size_t n = reader.frames().size();
   std::vector<std::size_t> which;
-  if (!o.sequence.empty()) {
+  if (!o.sequence.empty() || o.animate) {
     for (std::size_t i = 0; i < n; ++i) which.push_back(i);
   } else if (o.time >= 0) {
     which.push_back(reader.nearest(o.time));
@@ -76,6 +97,166 @@ std::vector<std::size_t> selected_frames(const io::ResultReader& reader, const R
     which.push_back(n - 1);
   }
   return which;
+}
+
+std::string frame_title(const io::RunInfo& info, const Frame& frame, const RenderOptions& o) {
+  std::string title = fmt::format("{}   t = {:.3f} ms", info.case_name, frame.time * 1e3);
+  if (o.deform_scale != 1.0) title += fmt::format("   deformation x {:g}", o.deform_scale);
+  return title;
+}
+
+void set_scene_frame(render::OffscreenRenderer& renderer, const Frame& frame,
+                     const render::SceneOptions& scene) {
+  try {
+    renderer.set_frame(frame, scene);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", 0, "--field", e.what());
+  }
+}
+
+/// Without --range, the union of the frames' own colour ranges (a pass that builds each scene
+/// without drawing it), so that a colour means the same value in every frame of a movie or strip.
+void common_range(render::OffscreenRenderer& renderer, const io::ResultReader& reader,
+                  const std::vector<std::size_t>& which, const RenderOptions& o,
+                  render::SceneOptions& scene, bool field_given) {
+  if (scene.range) return;
+  std::optional<std::pair<double, double>> all;
+  for (std::size_t i : which) {
+    const Frame frame = reader.load(i);
+    choose_field(scene, frame, o.field, field_given);
+    set_scene_frame(renderer, frame, scene);
+    if (auto r = renderer.colour_range())
+      all = all ? std::pair{std::min(all->first, r->first), std::max(all->second, r->second)} : *r;
+  }
+  scene.range = all;
+}
+
+/// --strip N: N frames evenly over the run side by side in one PNG, each labelled with its time,
+/// one camera and colour range for all, the colour bar on the last.
+void write_strip(const io::ResultReader& reader, const RenderOptions& o, render::SceneOptions scene,
+                 bool field_given, std::pair<int, int> tile, const fs::path& file) {
+  const std::size_t n = reader.frames().size(), count = static_cast<std::size_t>(o.strip);
+  std::vector<std::size_t> which;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = count == 1 ? n - 1 : (k * (n - 1) + (count - 1) / 2) / (count - 1);
+    if (which.empty() || which.back() != i) which.push_back(i);
+  }
+  render::OffscreenRenderer renderer(tile.first, tile.second);
+  scene.keep_camera = true;
+  common_range(renderer, reader, which, o, scene, field_given);
+  render::Image strip;
+  strip.width = tile.first * static_cast<int>(which.size());
+  strip.height = tile.second;
+  strip.rgba.resize(4 * static_cast<std::size_t>(strip.width) * strip.height);
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    const Frame frame = reader.load(which[k]);
+    choose_field(scene, frame, o.field, field_given);
+    scene.title = fmt::format("t = {:.2f} ms", frame.time * 1e3);
+    scene.colour_bar = k + 1 == which.size();
+    set_scene_frame(renderer, frame, scene);
+    const render::Image im = renderer.render();
+    const std::size_t row = 4 * static_cast<std::size_t>(tile.first);
+    for (int y = 0; y < tile.second; ++y)
+      std::copy_n(im.rgba.data() + y * row, row,
+                  strip.rgba.data() + 4 * (static_cast<std::size_t>(y) * strip.width +
+                                           k * static_cast<std::size_t>(tile.first)));
+  }
+  if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  strip.save_png(file.string());
+  fmt::print("{} ({} frames)\n", file.string(), which.size());
+}
+
+/// --animate: every frame into one movie, one camera and colour range for all (common_range).
+void write_movie(const io::ResultReader& reader, const io::RunInfo& info, const RenderOptions& o,
+                 render::SceneOptions scene, bool field_given, std::pair<int, int> size) {
+  const std::string ext = fs::path(o.output).extension().string();
+  if (ext != ".ogv" && ext != ".mp4" && ext != ".gif")
+    throw InputError("", 0, "-o", "--animate writes .ogv, .mp4 or .gif, got '" + o.output + "'");
+  const int w = size.first & ~1, h = size.second & ~1; // even: Theora and H.264 need it
+  render::OffscreenRenderer renderer(w, h);
+  const std::size_t n = reader.frames().size();
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  scene.keep_camera = true;
+  common_range(renderer, reader, all, o, scene, field_given);
+  std::unique_ptr<render::MovieWriter> movie;
+  try {
+    movie = std::make_unique<render::MovieWriter>(o.output, w, h, o.fps);
+  } catch (const std::runtime_error& e) {
+    throw InputError("", 0, "-o", e.what()); // ffmpeg missing: exit 2 with the package to install
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Frame frame = reader.load(i);
+    choose_field(scene, frame, o.field, field_given);
+    scene.title = frame_title(info, frame, o);
+    set_scene_frame(renderer, frame, scene);
+    movie->add(renderer.render());
+  }
+  movie->finish();
+  fmt::print("{} ({} frames)\n", o.output, movie->frames());
+}
+
+/// The command: one PNG, a --sequence, a --strip or an --animate movie.
+void render_run(RenderOptions& o, bool field_given, bool size_given) {
+  const std::optional<std::pair<double, double>> range = parse_range(o.range);
+  if (!std::isfinite(o.deform_scale) || o.deform_scale < 0)
+    throw InputError("", 0, "--deform-scale",
+                     fmt::format("expected a finite S >= 0, got {}", o.deform_scale));
+  const fs::path run(o.run_dir);
+  const io::ResultReader reader(run);
+  if (reader.frames().empty())
+    throw InputError((run / "results.pvd").string(), 0, "", "results.pvd lists no frame");
+  if (!size_given && (o.animate || o.strip > 0)) o.size = o.animate ? "800x600" : "440x560";
+  const auto [w, h] = parse_image_size(o.size);
+  const io::RunInfo info = io::read_run_info(run);
+
+  if (o.animate && o.output.empty())
+    throw InputError("", 0, "--animate", "needs -o MOVIE (.ogv, .mp4 or .gif)");
+  if (o.animate && o.time >= 0)
+    throw InputError("", 0, "--animate", "renders every frame; --time picks one");
+  if (!(o.fps > 0) || !std::isfinite(o.fps))
+    throw InputError("", 0, "--fps", fmt::format("expected > 0, got {}", o.fps));
+  const std::vector<std::size_t> which = selected_frames(reader, o);
+
+  render::SceneOptions scene;
+  scene.view = o.view == "front"     ? render::View::front
+               : o.view == "back"    ? render::View::back
+               : o.view == "section" ? render::View::section
+                                     : render::View::iso;
+  scene.component = o.component;
+  scene.show_gelatin = !o.no_gelatin;
+  scene.hide_eroded = !o.show_eroded;
+  scene.range = range;
+  scene.deform_scale = o.deform_scale;
+  scene.wall = info.target_kind == "rigid_plate"; // Wilbeck's wall at z = 0
+  if (!o.no_mirror) // a symmetric run's frames hold the modelled part only
+    scene.mirror = {info.symmetry == "half" || info.symmetry == "quarter",
+                    info.symmetry == "quarter"};
+
+  render::DisplayGuard display; // before any VTK window: VTK aborts without an X server
+  if (o.animate) return write_movie(reader, info, o, scene, field_given, {w, h});
+  if (o.strip > 0)
+    return write_strip(reader, o, scene, field_given, {w, h},
+                       o.output.empty() ? run / "images" / "strip.png" : fs::path(o.output));
+  render::OffscreenRenderer renderer(w, h);
+  for (std::size_t i : which) {
+    const Frame frame = reader.load(i);
+    choose_field(scene, frame, o.field, field_given);
+    scene.title = frame_title(info, frame, o);
+    set_scene_frame(renderer, frame, scene);
+    fs::path file;
+    if (!o.sequence.empty())
+      file = fs::path(o.sequence) / fmt::format("frame_{:04d}.png", i);
+    else if (!o.output.empty())
+      file = o.output;
+    else
+      file =
+          run / "images" /
+          fmt::format("{}_{}_{:04d}.png", scene.field.empty() ? "surface" : scene.field, o.view, i);
+    if (file.has_parent_path()) fs::create_directories(file.parent_path());
+    renderer.render().save_png(file.string());
+    fmt::print("{}\n", file.string());
+  }
 }
 
 } // namespace
@@ -95,10 +276,25 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--view", opt->view, "iso | front | back | section")
       ->check(CLI::IsMember({"iso", "front", "back", "section"}))
       ->capture_default_str();
-  cmd->add_option("--size", opt->size, "image size WxH")->capture_default_str();
+  auto* size_opt = cmd->add_option("--size", opt->size,
+                                   "image size WxH (default 1600x1200; 800x600 for --animate, "
+                                   "440x560 a tile for --strip)");
   auto* o = cmd->add_option("-o,--output", opt->output,
                             "PNG file (default RUN_DIR/images/<field>_<view>_NNNN.png)");
-  cmd->add_option("--sequence", opt->sequence, "render every frame into this folder")->excludes(o);
+  auto* seq = cmd->add_option("--sequence", opt->sequence, "render every frame into this folder")
+                  ->excludes(o);
+  cmd->add_flag("--animate", opt->animate,
+                "render every frame into the movie -o names: .ogv (VTK's Ogg Theora writer), "
+                ".mp4 or .gif (ffmpeg)")
+      ->excludes(seq)
+      ->excludes(f);
+  cmd->add_option("--fps", opt->fps, "frames per second of --animate")->capture_default_str();
+  cmd->add_option("--strip", opt->strip,
+                  "N frames (2..8) evenly over the run side by side in one PNG (-o), time labels, "
+                  "one colour bar; --size is one tile's")
+      ->check(CLI::Range(2, 8))
+      ->excludes(seq)
+      ->excludes(f);
   cmd->add_option("--range", opt->range,
                   "fixed colour range MIN:MAX (default: 0:1 for damage, else the frame's range)");
   cmd->add_option("--deform-scale", opt->deform_scale,
@@ -109,60 +305,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--no-mirror", opt->no_mirror,
                 "draw only the modelled part of a symmetric run (default: the whole target, "
                 "mirrored)");
-  cmd->callback([opt, field_opt] {
-    const std::optional<std::pair<double, double>> range = parse_range(opt->range);
-    if (!std::isfinite(opt->deform_scale) || opt->deform_scale < 0)
-      throw InputError("", 0, "--deform-scale",
-                       fmt::format("expected a finite S >= 0, got {}", opt->deform_scale));
-    const fs::path run(opt->run_dir);
-    const io::ResultReader reader(run);
-    if (reader.frames().empty())
-      throw InputError((run / "results.pvd").string(), 0, "", "results.pvd lists no frame");
-    const auto [w, h] = parse_image_size(opt->size);
-    const io::RunInfo info = io::read_run_info(run);
-
-    const std::vector<std::size_t> which = selected_frames(reader, *opt);
-
-    render::SceneOptions scene;
-    scene.view = opt->view == "front"     ? render::View::front
-                 : opt->view == "back"    ? render::View::back
-                 : opt->view == "section" ? render::View::section
-                                          : render::View::iso;
-    scene.component = opt->component;
-    scene.show_gelatin = !opt->no_gelatin;
-    scene.hide_eroded = !opt->show_eroded;
-    scene.range = range;
-    scene.deform_scale = opt->deform_scale;
-    if (!opt->no_mirror) // a symmetric run's frames hold the modelled part only
-      scene.mirror = {info.symmetry == "half" || info.symmetry == "quarter",
-                      info.symmetry == "quarter"};
-
-    render::DisplayGuard display; // before any VTK window: VTK aborts without an X server
-    render::OffscreenRenderer renderer(w, h);
-    for (std::size_t i : which) {
-      const Frame frame = reader.load(i);
-      scene.field = field_opt->count() == 0 ? default_field(frame) : opt->field;
-      scene.title = fmt::format("{}   t = {:.3f} ms", info.case_name, frame.time * 1e3);
-      if (opt->deform_scale != 1.0)
-        scene.title += fmt::format("   deformation x {:g}", opt->deform_scale);
-      try {
-        renderer.set_frame(frame, scene);
-      } catch (const std::invalid_argument& e) {
-        throw InputError("", 0, "--field", e.what());
-      }
-      fs::path file;
-      if (!opt->sequence.empty())
-        file = fs::path(opt->sequence) / fmt::format("frame_{:04d}.png", i);
-      else if (!opt->output.empty())
-        file = opt->output;
-      else
-        file = run / "images" /
-               fmt::format("{}_{}_{:04d}.png", scene.field.empty() ? "surface" : scene.field,
-                           opt->view, i);
-      if (file.has_parent_path()) fs::create_directories(file.parent_path());
-      renderer.render().save_png(file.string());
-      fmt::print("{}\n", file.string());
-    }
+  cmd->callback([opt, field_opt, size_opt] {
+    render_run(*opt, field_opt->count() > 0, size_opt->count() > 0);
   });
 }
 

@@ -10,7 +10,8 @@ packages=(
   libopenmpi-dev openmpi-bin
   libgmsh-dev
   libvtk9-dev
-  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev qt6-qpa-plugins
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev qt6-svg-dev qt6-qpa-plugins
+  ffmpeg
   libgl1-mesa-dri libglx-mesa0 mesa-utils xvfb xauth
 )
 

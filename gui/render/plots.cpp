@@ -2,9 +2,11 @@
 
 #include "io/results/history_io.hpp"
 #include "render/detail.hpp"
+#include "render/plot_axes.hpp"
 
 #include <cmath>
 #include <fmt/core.h>
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <vtkAxis.h>
@@ -20,6 +22,8 @@
 #include <vtkPlotPoints.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSVGExporter.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
@@ -37,56 +41,152 @@ std::array<double, 3> series_colour(std::size_t i) {
   return tab10[i % tab10.size()];
 }
 
-Image render_plot(const PlotSpec& spec, int width, int height) {
-  bool any = false;
-  for (const auto& s : spec.series) any = any || !s.x.empty();
-  if (!any) throw std::invalid_argument("plot '" + spec.title + "' has no data");
+namespace {
+
+struct Axes {
+  NiceAxis x, y;
+};
+
+/// Round axes over every series, in the spec's units when it names them.
+Axes plot_axes(const PlotSpec& spec) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const auto& s : spec.series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
+    }
+  if (!(x0 <= x1)) x0 = x1 = y0 = y1 = 0;
+  return {nice_axis(x0, x1, spec.x_unit, 7), nice_axis(y0, y1, spec.y_unit, 6)};
+}
+
+void set_axis(vtkAxis* axis, const std::string& quantity, const std::string& unit,
+              const NiceAxis& a, int height) {
+  axis->SetTitle(unit.empty() ? quantity : axis_title(quantity, a.scale.unit));
+  axis->GetTitleProperties()->SetFontSize(std::max(11, height / 45));
+  axis->GetLabelProperties()->SetFontSize(std::max(10, height / 52));
+  vtkNew<vtkDoubleArray> at;
+  vtkNew<vtkStringArray> labels;
+  for (double v : a.ticks) {
+    at->InsertNextValue(v);
+    labels->InsertNextValue(a.label(v));
+  }
+  axis->SetBehavior(vtkAxis::FIXED);
+  axis->SetRange(a.lo(), a.hi());
+  axis->SetCustomTickPositions(at, labels);
+}
+
+void add_series(vtkChartXY* chart, const Series& s, const Axes& ax) {
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> xa, ya;
+  xa->SetName("x");
+  ya->SetName(s.label.c_str());
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    xa->InsertNextValue(s.x[i] * ax.x.scale.factor);
+    ya->InsertNextValue(s.y[i] * ax.y.scale.factor);
+  }
+  table->AddColumn(xa);
+  table->AddColumn(ya);
+  vtkPlot* p = chart->AddPlot(s.points ? vtkChart::POINTS : vtkChart::LINE);
+  p->SetInputData(table, 0, 1);
+  p->SetColor(static_cast<unsigned char>(std::lround(255 * s.colour[0])),
+              static_cast<unsigned char>(std::lround(255 * s.colour[1])),
+              static_cast<unsigned char>(std::lround(255 * s.colour[2])), 255);
+  p->SetWidth(s.points ? 1.0f : 2.5f);
+  if (auto* pts = vtkPlotPoints::SafeDownCast(p); pts && s.points) {
+    pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    pts->SetMarkerSize(12.0f);
+  }
+}
+
+/// The chart in an off-screen context view, rendered once.
+struct ChartScene {
   vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(width, height);
-  view->GetRenderer()->SetBackground(1, 1, 1);
   vtkNew<vtkChartXY> chart;
-  view->GetScene()->AddItem(chart);
-  chart->SetTitle(spec.title);
-  chart->GetTitleProperties()->SetFontSize(std::max(12, height / 36));
-  chart->GetTitleProperties()->SetColor(0.1, 0.1, 0.1);
-  for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
-    vtkAxis* axis = chart->GetAxis(a);
-    axis->SetTitle(a == vtkAxis::BOTTOM ? spec.x_label : spec.y_label);
-    axis->GetTitleProperties()->SetFontSize(std::max(11, height / 45));
-    axis->GetLabelProperties()->SetFontSize(std::max(10, height / 52));
+  ChartScene(const PlotSpec& spec, int width, int height) {
+    bool any = false;
+    for (const auto& s : spec.series) any = any || !s.x.empty();
+    if (!any) throw std::invalid_argument("plot '" + spec.title + "' has no data");
+    view->GetRenderWindow()->SetOffScreenRendering(1);
+    view->GetRenderWindow()->SetSize(width, height);
+    view->GetRenderer()->SetBackground(1, 1, 1);
+    view->GetScene()->AddItem(chart);
+    chart->SetTitle(spec.title);
+    chart->GetTitleProperties()->SetFontSize(std::max(12, height / 36));
+    chart->GetTitleProperties()->SetColor(0.1, 0.1, 0.1);
+    const Axes ax = plot_axes(spec);
+    set_axis(chart->GetAxis(vtkAxis::BOTTOM), spec.x_label, spec.x_unit, ax.x, height);
+    set_axis(chart->GetAxis(vtkAxis::LEFT), spec.y_label, spec.y_unit, ax.y, height);
+    chart->SetShowLegend(true);
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    chart->GetLegend()->GetLabelProperties()->SetFontSize(std::max(10, height / 50));
+    chart->GetLegend()->GetLabelProperties()->SetColor(0, 0, 0);
+    for (const auto& s : spec.series)
+      if (!s.x.empty() && s.x.size() == s.y.size()) add_series(chart, s, ax);
+    view->GetRenderWindow()->Render();
   }
-  chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  chart->GetLegend()->GetLabelProperties()->SetFontSize(std::max(10, height / 50));
-  for (const auto& s : spec.series) {
-    if (s.x.empty() || s.x.size() != s.y.size()) continue;
-    vtkNew<vtkTable> table;
-    vtkNew<vtkDoubleArray> xa, ya;
-    xa->SetName(spec.x_label.c_str());
-    ya->SetName(s.label.c_str());
-    xa->SetNumberOfTuples(static_cast<vtkIdType>(s.x.size()));
-    ya->SetNumberOfTuples(static_cast<vtkIdType>(s.y.size()));
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      xa->SetValue(static_cast<vtkIdType>(i), s.x[i]);
-      ya->SetValue(static_cast<vtkIdType>(i), s.y[i]);
+};
+
+} // namespace
+
+RenderedPlot render_plot_with_legend(const PlotSpec& spec, int width, int height) {
+  ChartScene scene(spec, width, height);
+  RenderedPlot out;
+  out.image = detail::grab(scene.view->GetRenderWindow());
+  const vtkRectf r = scene.chart->GetLegend()->GetBoundingRect(scene.view->GetContext());
+  // Scene coordinates have their origin at the bottom left.
+  out.legend_box = {static_cast<int>(std::floor(r.GetX())),
+                    height - static_cast<int>(std::ceil(r.GetY() + r.GetHeight())),
+                    static_cast<int>(std::ceil(r.GetX() + r.GetWidth())),
+                    height - static_cast<int>(std::floor(r.GetY()))};
+  return out;
+}
+
+Image render_plot(const PlotSpec& spec, int width, int height) {
+  return render_plot_with_legend(spec, width, height).image;
+}
+
+void write_plot_svg(const PlotSpec& spec, const std::filesystem::path& svg, int width, int height) {
+  ChartScene scene(spec, width, height);
+  if (svg.has_parent_path()) std::filesystem::create_directories(svg.parent_path());
+  vtkNew<vtkSVGExporter> exporter;
+  exporter->SetRenderWindow(scene.view->GetRenderWindow());
+  exporter->SetTextAsPath(false);
+  exporter->SetDrawBackground(true);
+  exporter->SetFileName(svg.string().c_str());
+  exporter->Write();
+  if (!std::filesystem::is_regular_file(svg) || std::filesystem::file_size(svg) == 0)
+    throw std::runtime_error(svg.string() + ": cannot write");
+}
+
+void write_plot_csv(const PlotSpec& spec, const std::filesystem::path& csv) {
+  if (csv.has_parent_path()) std::filesystem::create_directories(csv.parent_path());
+  std::ofstream out(csv);
+  if (!out) throw std::runtime_error(csv.string() + ": cannot write");
+  out.precision(10);
+  auto name = [](const std::string& q, const std::string& u) {
+    return u.empty() ? q : q + " [" + u + "]";
+  };
+  bool shared = !spec.series.empty();
+  for (const auto& s : spec.series) shared = shared && s.x == spec.series.front().x;
+  if (shared) {
+    out << name(spec.x_label, spec.x_unit);
+    for (const auto& s : spec.series) out << ',' << name(s.label, spec.y_unit);
+    out << '\n';
+    for (std::size_t i = 0; i < spec.series.front().x.size(); ++i) {
+      out << spec.series.front().x[i];
+      for (const auto& s : spec.series) out << ',' << s.y[i];
+      out << '\n';
     }
-    table->AddColumn(xa);
-    table->AddColumn(ya);
-    vtkPlot* p = chart->AddPlot(s.points ? vtkChart::POINTS : vtkChart::LINE);
-    p->SetInputData(table, 0, 1);
-    p->SetColor(static_cast<unsigned char>(std::lround(255 * s.colour[0])),
-                static_cast<unsigned char>(std::lround(255 * s.colour[1])),
-                static_cast<unsigned char>(std::lround(255 * s.colour[2])), 255);
-    p->SetWidth(s.points ? 1.0f : 2.5f);
-    if (auto* pts = vtkPlotPoints::SafeDownCast(p); pts && s.points) {
-      pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-      pts->SetMarkerSize(12.0f);
-    }
+  } else {
+    out << "series," << name(spec.x_label, spec.x_unit) << ',' << name(spec.y_label, spec.y_unit)
+        << '\n';
+    for (const auto& s : spec.series)
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        out << '"' << s.label << "\"," << s.x[i] << ',' << s.y[i] << '\n';
   }
-  view->GetRenderWindow()->Render();
-  return detail::grab(view->GetRenderWindow());
+  if (!out) throw std::runtime_error(csv.string() + ": cannot write");
 }
 
 namespace {
@@ -135,27 +235,62 @@ std::optional<Series> wilbeck_points(const std::filesystem::path& csv, double ve
 
 } // namespace
 
+namespace {
+
+/// The energy balance: one chart per term (energy_chart), the error in %.
+void energy_plots(const History& h, const HistoryColumn& time, const std::string& case_name,
+                  std::vector<std::pair<std::string, PlotSpec>>& out) {
+  std::array<PlotSpec, kEnergyCharts> charts;
+  for (const auto& c : h.columns()) {
+    const EnergyChart e = energy_chart(c.name);
+    if (e == EnergyChart::none) continue;
+    PlotSpec& p = charts[static_cast<std::size_t>(e)];
+    const bool error = e == EnergyChart::error;
+    Series s = column_series(h, time, c, 1.0, error ? 100.0 : 1.0, p.series.size());
+    s.label = energy_series_name(c.name);
+    p.series.push_back(std::move(s));
+  }
+  for (int i = 0; i < kEnergyCharts; ++i) {
+    PlotSpec& p = charts[static_cast<std::size_t>(i)];
+    if (p.series.empty()) continue;
+    const auto e = static_cast<EnergyChart>(i);
+    p.title = case_name + ": " + energy_chart_title(e);
+    p.x_label = "time";
+    p.x_unit = "s";
+    p.y_label = e == EnergyChart::error ? "energy error" : "energy";
+    p.y_unit = e == EnergyChart::error ? "%" : "J";
+    out.emplace_back(std::string("energy_") + energy_chart_key(e), std::move(p));
+  }
+}
+
+PlotSpec time_plot(const std::string& title, const std::string& quantity, const char* unit) {
+  PlotSpec p{title, "time", quantity, {}};
+  p.x_unit = "s";
+  p.y_unit = unit;
+  return p;
+}
+
+} // namespace
+
 std::vector<std::pair<std::string, PlotSpec>>
 run_plots(const History& h, const io::RunInfo& info, const std::filesystem::path& reference_csv) {
   std::vector<std::pair<std::string, PlotSpec>> out;
   const HistoryColumn* time = h.find("time");
   if (time) {
-    PlotSpec force{info.case_name + ": force", "time (ms)", "force (kN)", {}};
+    PlotSpec force = time_plot(info.case_name + ": force", "force", "N");
     for (const char* name : {"wall_force", "contact_force"})
       if (const auto* c = h.find(name))
-        force.series.push_back(column_series(h, *time, *c, 1e3, 1e-3, force.series.size()));
+        force.series.push_back(column_series(h, *time, *c, 1.0, 1.0, force.series.size()));
     if (!force.series.empty()) out.emplace_back("force", std::move(force));
 
-    PlotSpec reactions{info.case_name + ": boundary reactions", "time (ms)", "reaction (kN)", {}};
-    PlotSpec energy{info.case_name + ": energy balance", "time (ms)", "energy (J)", {}};
-    for (const auto& c : h.columns()) {
-      if (c.name.starts_with("reaction_"))
-        reactions.series.push_back(column_series(h, *time, c, 1e3, 1e-3, reactions.series.size()));
-      if (c.name.starts_with("energy_"))
-        energy.series.push_back(column_series(h, *time, c, 1e3, 1.0, energy.series.size()));
-    }
+    PlotSpec reactions = time_plot(info.case_name + ": boundary reactions", "reaction", "N");
+    for (const auto& c : h.columns())
+      if (c.name.starts_with("reaction_")) {
+        reactions.series.push_back(column_series(h, *time, c, 1.0, 1.0, reactions.series.size()));
+        reactions.series.back().label = c.name.substr(9);
+      }
     if (!reactions.series.empty()) out.emplace_back("reactions", std::move(reactions));
-    if (!energy.series.empty()) out.emplace_back("energy", std::move(energy));
+    energy_plots(h, *time, info.case_name, out);
   }
   const HistoryColumn *tn = h.find("t_N"), *pn = h.find("P_N");
   if (tn && pn) {
@@ -172,20 +307,20 @@ run_plots(const History& h, const io::RunInfo& info, const std::filesystem::path
 
 std::vector<std::pair<std::string, PlotSpec>>
 compare_plots(const std::vector<LabelledHistory>& runs) {
-  PlotSpec force{"contact force", "time (ms)", "force (kN)", {}};
-  PlotSpec reactions{"boundary reactions", "time (ms)", "reaction (kN)", {}};
+  PlotSpec force = time_plot("contact force", "force", "N");
+  PlotSpec reactions = time_plot("boundary reactions", "reaction", "N");
   for (const auto& [label, h] : runs) {
     const HistoryColumn* time = h.find("time");
     if (!time) continue;
     const HistoryColumn* f = h.find("contact_force");
     if (!f) f = h.find("wall_force");
     if (f) {
-      force.series.push_back(column_series(h, *time, *f, 1e3, 1e-3, force.series.size()));
+      force.series.push_back(column_series(h, *time, *f, 1.0, 1.0, force.series.size()));
       force.series.back().label = label;
     }
     for (const auto& c : h.columns()) {
       if (!c.name.starts_with("reaction_") || c.name == "reaction_edge_all") continue;
-      reactions.series.push_back(column_series(h, *time, c, 1e3, 1e-3, reactions.series.size()));
+      reactions.series.push_back(column_series(h, *time, c, 1.0, 1.0, reactions.series.size()));
       reactions.series.back().label = label + ": " + c.name.substr(9);
     }
   }

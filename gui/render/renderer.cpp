@@ -4,6 +4,7 @@
 #include "io/results/vtk_frame.hpp"
 #include "render/colour_maps.hpp"
 #include "render/detail.hpp"
+#include "render/plot_axes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <vtkCleanPolyData.h>
 #include <vtkClipPolyData.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCubeSource.h>
 #include <vtkCutter.h>
 #include <vtkDoubleArray.h>
 #include <vtkFlyingEdges3D.h>
@@ -129,6 +131,8 @@ struct OffscreenRenderer::Impl {
   vtkNew<vtkPolyDataMapper> gel_mapper;
   vtkNew<vtkActor> slice_actor; ///< section view: the gelatin region on the cut plane, filled
   vtkNew<vtkPolyDataMapper> slice_mapper;
+  vtkNew<vtkActor> wall_actor; ///< the rigid wall under a rigid-plate run
+  vtkNew<vtkCubeSource> wall_box;
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkTextActor> title;
   vtkNew<vtkColorTransferFunction> lut;
@@ -139,6 +143,7 @@ struct OffscreenRenderer::Impl {
   std::optional<std::pair<double, double>> range; ///< of the fringe drawn
   View view = View::iso;
   bool rendered = false;
+  bool framed = false; ///< the camera was set for a frame (keep_camera keeps it)
   int width = 0, height = 0;
 
   Impl(int w, int h) {
@@ -180,6 +185,15 @@ struct OffscreenRenderer::Impl {
     slice_actor->GetProperty()->LightingOff();
     slice_actor->VisibilityOff();
     renderer->AddActor(slice_actor);
+
+    vtkNew<vtkPolyDataMapper> wall_mapper;
+    wall_mapper->SetInputConnection(wall_box->GetOutputPort());
+    wall_actor->SetMapper(wall_mapper);
+    wall_actor->GetProperty()->SetColor(0.45, 0.46, 0.50);
+    wall_actor->GetProperty()->SetAmbient(0.4);
+    wall_actor->GetProperty()->SetDiffuse(0.6);
+    wall_actor->VisibilityOff();
+    renderer->AddActor(wall_actor);
 
     bar->SetLookupTable(lut);
     bar->SetNumberOfLabels(5);
@@ -226,7 +240,10 @@ struct OffscreenRenderer::Impl {
     bar->GetLabelTextProperty()->SetFontSize(font);
   }
 
-  void configure_colours(const FieldArray& f, const SceneOptions& o) {
+  /// The colour map and bar of field `f`; `scale` shows the values in a prefixed unit (the
+  /// scalars mapped must then be f's values times scale.factor); `range` stays in f's unit.
+  void configure_colours(const FieldArray& f, const SceneOptions& o,
+                         const UnitScale* scale = nullptr) {
     const ColourMapKind kind = colour_map_for(f.name);
     const int comp = f.components == 1 ? -1 : o.component;
     auto [lo, hi] = field_range(f, comp);
@@ -241,13 +258,14 @@ struct OffscreenRenderer::Impl {
     if (o.range) std::tie(lo, hi) = *o.range;
     if (!(hi > lo)) hi = lo + (lo == 0.0 ? 1.0 : std::abs(lo) * 1e-6);
     range = {lo, hi};
+    const double k = scale ? scale->factor : 1.0;
     lut->RemoveAllPoints();
     lut->SetColorSpaceToRGB();
     constexpr int n = 32;
     for (int i = 0; i <= n; ++i) {
       const double t = static_cast<double>(i) / n;
       const auto c = kind == ColourMapKind::diverging ? diverging_colour(t) : sequential_colour(t);
-      lut->AddRGBPoint(lo + t * (hi - lo), c[0], c[1], c[2]);
+      lut->AddRGBPoint(k * (lo + t * (hi - lo)), c[0], c[1], c[2]);
     }
     lut->ClampingOn();
     if (f.components > 1) {
@@ -259,9 +277,10 @@ struct OffscreenRenderer::Impl {
     }
     std::string label = f.name;
     if (f.components > 1) label += comp >= 0 ? fmt::format(" [{}]", comp) : std::string(" |mag|");
-    label += fmt::format(" [{}]", f.unit.empty() ? "1" : f.unit);
+    const std::string unit = scale ? scale->unit : f.unit;
+    label += fmt::format(" [{}]", unit.empty() ? "1" : unit);
     bar->SetTitle(label.c_str());
-    bar->VisibilityOn();
+    bar->SetVisibility(o.colour_bar);
   }
 
   void build_shell(const ShellFrame& s, const SceneOptions& o) {
@@ -315,6 +334,16 @@ struct OffscreenRenderer::Impl {
     only.origin = g.origin;
     only.spacing = g.spacing;
     only.cell_fields.push_back(*vf);
+    const FieldArray* sf = section_field(g, o);
+    std::optional<UnitScale> scale;
+    if (sf) { // shown in its prefixed unit: the colour bar reads MPa, not 1e+08 Pa
+      auto [lo, hi] = o.range ? *o.range : field_range(*sf, -1);
+      scale = si_prefix(std::max(std::abs(lo), std::abs(hi)), sf->unit);
+      FieldArray shown = *sf;
+      for (double& v : shown.values) v *= scale->factor;
+      only.cell_fields.push_back(std::move(shown));
+      configure_colours(*sf, o, &*scale);
+    }
     auto image = io::grid_to_vtk(only);
     vtkNew<vtkCellDataToPointData> c2p;
     c2p->SetInputData(image);
@@ -345,7 +374,41 @@ struct OffscreenRenderer::Impl {
     vtkNew<vtkPolyData> face;
     face->ShallowCopy(inside->GetOutput());
     slice_mapper->SetInputData(face);
+    slice_mapper->ScalarVisibilityOff();
+    if (sf) {
+      slice_mapper->SetLookupTable(lut);
+      slice_mapper->UseLookupTableScalarRangeOn();
+      slice_mapper->SetScalarModeToUsePointFieldData();
+      slice_mapper->SelectColorArray(sf->name.c_str());
+      slice_mapper->ScalarVisibilityOn();
+    }
     slice_actor->SetVisibility(face->GetNumberOfCells() > 0);
+  }
+
+  /// The grid field the section's face is coloured by; throws naming the grid's fields.
+  static const FieldArray* section_field(const GridFrame& g, const SceneOptions& o) {
+    if (o.section_field.empty() || o.view != View::section) return nullptr;
+    if (const FieldArray* f = find_field(g.cell_fields, o.section_field)) return f;
+    std::string names;
+    for (const auto& f : g.cell_fields) names += (names.empty() ? "" : ", ") + f.name;
+    throw std::invalid_argument(fmt::format("field '{}' is not in the frame's grid (available: {})",
+                                            o.section_field, names));
+  }
+
+  /// A grey slab under z = 0 as wide as the grid (and its mirror images), 4 % of its height thick.
+  void build_wall(const Frame& f, const SceneOptions& o) {
+    wall_actor->SetVisibility(o.wall && f.grid.has_value());
+    if (!o.wall || !f.grid) return;
+    const GridFrame& g = *f.grid;
+    double lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = g.origin[d];
+      hi[d] = g.origin[d] + g.cells[d] * g.spacing[d];
+    }
+    for (int d = 0; d < 2; ++d)
+      if (o.mirror[d] || o.view == View::section) lo[d] = std::min(lo[d], -hi[d]);
+    const double t = 0.04 * (hi[2] - lo[2]);
+    wall_box->SetBounds(lo[0], hi[0], lo[1], hi[1], -t, 0.0);
   }
 
   void apply_view() {
@@ -410,7 +473,7 @@ struct OffscreenRenderer::Impl {
   void mirror(const Frame& f, const SceneOptions& o) {
     for (auto& a : images) renderer->RemoveActor(a);
     images.clear();
-    if (o.view == View::section) return;
+    if (o.view == View::section && o.section_field.empty()) return;
     double lo[2] = {1e300, 1e300}, size = 0;
     if (f.shell) // the nodes of the elements (a frame may list nodes no element uses)
       for (const auto& q : f.shell->quads)
@@ -425,9 +488,10 @@ struct OffscreenRenderer::Impl {
       }
     bool on[2];
     for (int d = 0; d < 2; ++d) on[d] = o.mirror[d] && lo[d] >= -1e-6 * size;
+    if (o.view == View::section) on[1] = false; // the coloured cut face: mirrored across x only
     for (int im = 1; im < 4; ++im) {
       if (((im & 1) && !on[0]) || ((im & 2) && !on[1])) continue;
-      for (vtkActor* src : {shell_actor.Get(), gel_actor.Get()}) {
+      for (vtkActor* src : {shell_actor.Get(), gel_actor.Get(), slice_actor.Get()}) {
         if (!src->GetVisibility()) continue;
         auto a = vtkSmartPointer<vtkActor>::New();
         a->SetMapper(src->GetMapper());
@@ -453,12 +517,21 @@ void OffscreenRenderer::set_frame(const Frame& frame, const SceneOptions& option
   m.shell_pd = nullptr;
   m.range.reset();
   m.set_section(frame, options.view == View::section);
-  if (frame.shell) m.build_shell(*frame.shell, options);
-  if (frame.grid && options.show_gelatin) m.build_gelatin(*frame.grid, options);
+  const bool face_fringe = options.view == View::section && !options.section_field.empty();
+  if (frame.shell) {
+    SceneOptions plain = options; // a fringe on the cut face: the shell is drawn plain
+    if (face_fringe) plain.field.clear();
+    m.build_shell(*frame.shell, plain);
+  }
+  if (frame.grid && (options.show_gelatin || face_fringe)) m.build_gelatin(*frame.grid, options);
+  m.build_wall(frame, options);
   m.mirror(frame, options);
   m.title->SetInput(options.title.c_str());
+  const bool same_view = m.view == options.view && m.framed;
   m.view = options.view;
+  if (options.keep_camera && same_view) return;
   m.apply_view();
+  m.framed = true;
 }
 
 void OffscreenRenderer::resize(int width, int height) {

@@ -33,8 +33,19 @@ struct SceneOptions {
   double gelatin_opacity = 0.75; ///< < 1 lets the damage show through the projectile
   /// Symmetric model: also draw the mirror images across x = 0 / y = 0 (ParaView's Reflect),
   /// where the frame lies on the kept side of that plane (x >= 0, y >= 0). Not in the section
-  /// view. Picking sees the modelled part only.
+  /// view, but for a coloured cut face (section_field), mirrored across x = 0. Picking sees the
+  /// modelled part only.
   std::array<bool, 2> mirror{false, false};
+  /// Section view: colour the gelatin's cut face by this Euler grid cell field ("pressure"), the
+  /// colour bar in the SI prefix its range calls for (Pa -> MPa); the shell is then drawn plain.
+  /// `range` stays in the field's own (SI) unit. "" = the face in the gelatin colour.
+  std::string section_field;
+  /// Draw the rigid wall at z = 0 (rigid-plate runs) as a grey slab under the grid's footprint.
+  bool wall = false;
+  bool colour_bar = true; ///< false: no colour bar (all but one tile of a strip)
+  /// Keep the camera of the frame set before (same view): the frames of a movie or strip share
+  /// one camera instead of each fitting its own bounds.
+  bool keep_camera = false;
 };
 
 /// RGBA8 pixels, top row first.

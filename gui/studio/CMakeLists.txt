@@ -7,7 +7,7 @@ add_library(si_studio STATIC ${SI_STUDIO_SOURCES})
 set_target_properties(si_studio PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
 si_export_folder(si_studio gui/studio studio)
 target_link_libraries(si_studio PUBLIC si::render si::driver Qt6::Widgets Qt6::OpenGLWidgets
-                                       Qt6::Charts Qt6::Concurrent PRIVATE fmt::fmt si::warnings)
+                                       Qt6::Charts Qt6::Concurrent Qt6::Svg PRIVATE fmt::fmt si::warnings)
 add_executable(softimpact-studio main.cpp)
 target_link_libraries(softimpact-studio PRIVATE si_studio si::warnings)
 install(TARGETS softimpact-studio RUNTIME DESTINATION bin)

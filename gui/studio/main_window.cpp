@@ -1,5 +1,6 @@
 #include "studio/main_window.hpp"
 
+#include "studio/animation_export.hpp"
 #include "studio/case_form.hpp"
 #include "studio/case_io.hpp"
 #include "studio/case_preview.hpp"
@@ -18,6 +19,7 @@
 #include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -168,6 +170,7 @@ void MainWindow::build_menus() {
   auto* compare = make("actionCompare", tr("&Compare with run..."));
   auto* png = make("actionExportPng", tr("Export &PNG..."));
   auto* csv = make("actionExportCsv", tr("Export C&SV..."));
+  auto* movie = make("actionExportAnimation", tr("Export &animation..."));
   auto* run = make("actionRun", tr("&Run"), QKeySequence(Qt::Key_F5));
   auto* pause = make("actionPause", tr("&Pause"));
   auto* cancel = make("actionCancel", tr("&Cancel"));
@@ -183,6 +186,7 @@ void MainWindow::build_menus() {
                 new CompareReaction(compare, *this),
                 new ExportPngReaction(png, *this),
                 new ExportCsvReaction(csv, *this),
+                new ExportAnimationReaction(movie, *this),
                 new RunReaction(run, *this),
                 new PauseReaction(pause, *this),
                 new CancelReaction(cancel, *this),
@@ -202,6 +206,7 @@ void MainWindow::build_menus() {
   file->addSeparator();
   file->addAction(png);
   file->addAction(csv);
+  file->addAction(movie);
   file->addSeparator();
   file->addAction(quit);
   auto* run_menu = menuBar()->addMenu(tr("&Run"));
@@ -438,6 +443,32 @@ bool MainWindow::export_png(const QString& path, int width, int height) {
     log_message(0, tr("image written to %1").arg(path));
     return true;
   } catch (const std::exception& e) {
+    log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::export_animation(const QString& path, int width, int height) {
+  if (!animation_progress_) {
+    animation_progress_ =
+        new QProgressDialog(tr("Rendering the animation..."), tr("Cancel"), 0, 1, this);
+    animation_progress_->setObjectName("animationProgress");
+    animation_progress_->setWindowTitle(tr("Export animation"));
+    animation_progress_->setWindowModality(Qt::WindowModal);
+    animation_progress_->setAutoReset(false);
+    animation_progress_->setAutoClose(false);
+    animation_progress_->setMinimumDuration(0);
+  }
+  try {
+    const bool done = write_animation(results_->frames(), results_->scene_options(), run_name_,
+                                      path.toStdString(), width, height, *animation_progress_);
+    animation_progress_->hide();
+    log_message(
+        0, done ? tr("animation written to %1 (%2 frames)").arg(path).arg(results_->frame_count())
+                : tr("animation cancelled"));
+    return done;
+  } catch (const std::exception& e) {
+    animation_progress_->hide();
     log_message(static_cast<int>(si::LogLevel::error), QString::fromStdString(e.what()));
     return false;
   }

@@ -14,6 +14,7 @@
 class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
+class QProgressDialog;
 class QMenu;
 class QTimer;
 
@@ -59,6 +60,10 @@ public:
   bool compare_with(const QString& dir);
   bool export_png(const QString& path, int width = 1200, int height = 900);
   bool export_csv(const QString& path);
+  /// Every frame held, with the view's fringe, colour bar and time label, into a .ogv, .mp4 or
+  /// .gif movie, with a progress dialog (objectName "animationProgress") that can cancel.
+  bool export_animation(const QString& path, int width = 800, int height = 600);
+  QProgressDialog* animation_progress() const { return animation_progress_; }
   /// Shows the meshed target and the projectile of the form's case (t = 0, nothing run).
   bool preview_case();
   /// true: runs use the synthetic run (demo, no solver); false: si::driver::run_case.
@@ -94,6 +99,7 @@ private:
   std::filesystem::path runs_root_;
   std::filesystem::path run_dir_;
   QString run_name_;
+  QProgressDialog* animation_progress_ = nullptr;
   std::optional<si::History> history_, compare_history_;
   QString compare_name_;
   bool finished_ = false;

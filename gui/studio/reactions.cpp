@@ -38,6 +38,12 @@ void ExportPngReaction::on_triggered() {
   if (!p.isEmpty()) window_.export_png(p);
 }
 
+void ExportAnimationReaction::on_triggered() {
+  const QString p =
+      window_.prompt(PromptKind::save_file, tr("Export animation"), "Movies (*.ogv *.mp4 *.gif)");
+  if (!p.isEmpty()) window_.export_animation(p);
+}
+
 void ExportCsvReaction::on_triggered() {
   const QString p =
       window_.prompt(PromptKind::save_file, tr("Export plotted series"), "CSV (*.csv)");

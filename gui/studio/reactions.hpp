@@ -47,6 +47,11 @@ public:
   using Reaction::Reaction;
   void on_triggered() override;
 };
+class ExportAnimationReaction : public Reaction {
+public:
+  using Reaction::Reaction;
+  void on_triggered() override;
+};
 class ExportCsvReaction : public Reaction {
 public:
   using Reaction::Reaction;

@@ -50,6 +50,7 @@ public:
   void set_title(const QString& title) { title_ = title; }
 
   int frame_count() const { return static_cast<int>(frames_.size()); }
+  const std::vector<std::shared_ptr<const si::Frame>>& frames() const { return frames_; }
   int current_index() const;
   void set_current_index(int index);
   void set_current_time(double time_s); ///< the frame nearest `time_s`

@@ -351,3 +351,133 @@ TEST_F(CliTest, SigtermWritesACheckpointExitsFourAndTheRestartEndsAsTheUninterru
   // Restarting a folder without a checkpoint is bad input.
   EXPECT_EQ(run(fmt::format("run --restart '{}'", (dir_ / "nothing").string())).rc, 2);
 }
+
+// softimpact plot: one chart per energy term, each as PNG, SVG (its axes in kN and ms on round
+// ticks, its legend named) and CSV (the columns in SI units).
+TEST_F(CliTest, PlotWritesEachChartAsPngSvgAndCsvWithPrefixedUnits) {
+  si::History h;
+  h.add_column("time", "s");
+  h.add_column("wall_force", "N");
+  for (const char* c : {"energy_kinetic", "energy_internal", "energy_hourglass", "energy_total"})
+    h.add_column(c, "J");
+  h.add_column("energy_error_rel", "1");
+  for (int i = 0; i <= 40; ++i) {
+    const double a = i / 40.0;
+    h.append({2.1e-3 * a, 351976.1 * a * (1 - a) * 4, 3178 * (1 - a), 3000 * a, 5 * a, 3178 + a,
+              1e-4 * a});
+  }
+  fs::create_directories(dir_ / "run");
+  si::io::write_history_csv(dir_ / "run" / "histories.csv", h);
+  const fs::path out = dir_ / "plots";
+  const Result r = run(fmt::format("plot '{}' -o '{}' --format png,svg,csv --size 800x500",
+                                   (dir_ / "run").string(), out.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  for (const char* stem : {"force", "energy_kinetic", "energy_internal", "energy_hourglass",
+                           "energy_total", "energy_error"})
+    for (const char* ext : {".png", ".svg", ".csv"})
+      EXPECT_TRUE(fs::is_regular_file(out / (std::string(stem) + ext))) << stem << ext;
+  EXPECT_FALSE(fs::exists(out / "energy.png")) << "no chart of all the energies together";
+  EXPECT_EQ(slurp(out / "force.png").substr(1, 3), "PNG");
+  const std::string svg = slurp(out / "force.svg");
+  EXPECT_NE(svg.find("force [kN]"), std::string::npos);
+  EXPECT_NE(svg.find("time [ms]"), std::string::npos);
+  EXPECT_NE(svg.find("wall_force"), std::string::npos);
+  const std::string err_svg = slurp(out / "energy_error.svg");
+  EXPECT_NE(err_svg.find("energy error [%]"), std::string::npos);
+  const si::History csv = si::io::read_history_csv(out / "energy_kinetic.csv");
+  ASSERT_EQ(csv.rows(), 41u);
+  EXPECT_EQ(csv.columns()[0].unit, "s");
+  EXPECT_EQ(csv.columns()[1].name, "kinetic");
+  EXPECT_DOUBLE_EQ(csv.columns()[1].values[0], 3178.0);
+  const Result bad = run(fmt::format("plot '{}' --format jpg", (dir_ / "run").string()));
+  EXPECT_EQ(bad.rc, 2) << bad.err;
+}
+
+namespace {
+/// Frame n of `movie` decoded to RGB24 by ffmpeg (empty when it cannot be decoded).
+std::vector<unsigned char> decoded_frame(const fs::path& movie, int n, const fs::path& raw) {
+  const std::string cmd = fmt::format(
+      "ffmpeg -hide_banner -loglevel error -y -i '{}' -vf 'select=eq(n\\,{})' -vframes 1 "
+      "-f rawvideo -pix_fmt rgb24 '{}'",
+      movie.string(), n, raw.string());
+  if (std::system(cmd.c_str()) != 0) return {};
+  std::ifstream in(raw, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+} // namespace
+
+// softimpact render --animate: every frame into .ogv (VTK's Theora writer), .mp4 and .gif
+// (ffmpeg); ffprobe counts the frames decoded, and the first and last frames differ (the plate
+// dents and its damage grows) beyond their time labels.
+TEST_F(CliTest, RenderAnimateWritesAMovieOfEveryFrame) {
+  if (std::system("command -v ffprobe >/dev/null 2>&1") != 0)
+    GTEST_FAIL()
+        << "ffprobe missing: install the Debian package 'ffmpeg' (scripts/install-deps.sh)";
+  const fs::path run_dir = dir_ / "run";
+  {
+    si::io::ResultWriter w(run_dir);
+    for (int k = 0; k < 6; ++k) w.write_frame(si::test::history_frame(k, true));
+  }
+  for (const char* ext : {".ogv", ".mp4", ".gif"}) {
+    const fs::path movie = dir_ / (std::string("impact") + ext);
+    const Result r = run(fmt::format("render '{}' --animate -o '{}' --size 320x240 --view front",
+                                     run_dir.string(), movie.string()));
+    ASSERT_EQ(r.rc, 0) << ext << ": " << r.err;
+    EXPECT_NE(r.out.find("(6 frames)"), std::string::npos) << r.out;
+    const std::string cmd =
+        fmt::format("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                    "stream=width,height,nb_read_frames -of csv=p=0 '{}' > '{}'",
+                    movie.string(), (dir_ / "probe.txt").string());
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << ext;
+    EXPECT_EQ(slurp(dir_ / "probe.txt"), "320,240,6\n") << ext;
+    const auto first = decoded_frame(movie, 0, dir_ / "f0.rgb");
+    const auto last = decoded_frame(movie, 5, dir_ / "f5.rgb");
+    ASSERT_EQ(first.size(), 320u * 240u * 3u) << ext;
+    ASSERT_EQ(last.size(), first.size()) << ext;
+    int differ = 0;
+    for (std::size_t i = 0; i + 2 < first.size(); i += 3) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(first[i + c] - last[i + c]));
+      differ += d > 40;
+    }
+    EXPECT_GT(differ, 320 * 240 / 50) << ext << ": the frames hardly differ";
+  }
+  // Bad output: a clear message, exit 2.
+  const Result bad = run(
+      fmt::format("render '{}' --animate -o '{}'", run_dir.string(), (dir_ / "m.avi").string()));
+  EXPECT_EQ(bad.rc, 2);
+  EXPECT_NE(bad.err.find(".ogv, .mp4 or .gif"), std::string::npos) << bad.err;
+  const Result none = run(fmt::format("render '{}' --animate", run_dir.string()));
+  EXPECT_EQ(none.rc, 2);
+}
+
+// Without ffmpeg on PATH, .mp4 stops with exit 2 naming the Debian package; .ogv needs none.
+TEST_F(CliTest, RenderAnimateWithoutFfmpegNamesThePackage) {
+  const fs::path run_dir = dir_ / "run";
+  {
+    si::io::ResultWriter w(run_dir);
+    for (int k = 0; k < 3; ++k) w.write_frame(si::test::history_frame(k));
+  }
+  const fs::path bin = dir_ / "bin"; // Xvfb only (for a display), no ffmpeg
+  fs::create_directories(bin);
+  for (const char* tool : {"Xvfb", "xauth"}) {
+    const std::string where = fmt::format("command -v {} > '{}'", tool, (dir_ / "w").string());
+    if (std::system(where.c_str()) == 0) {
+      std::string p = slurp(dir_ / "w");
+      p.erase(p.find_last_not_of('\n') + 1);
+      fs::create_symlink(p, bin / tool);
+    }
+  }
+  const std::string env = fmt::format("env PATH='{}' ", bin.string());
+  const Result mp4 = run(fmt::format("render '{}' --animate -o '{}' --size 160x120",
+                                     run_dir.string(), (dir_ / "m.mp4").string()),
+                         env);
+  EXPECT_EQ(mp4.rc, 2) << mp4.err;
+  EXPECT_NE(mp4.err.find("install the Debian package 'ffmpeg'"), std::string::npos) << mp4.err;
+  EXPECT_FALSE(fs::exists(dir_ / "m.mp4"));
+  const Result ogv = run(fmt::format("render '{}' --animate -o '{}' --size 160x120",
+                                     run_dir.string(), (dir_ / "m.ogv").string()),
+                         env);
+  EXPECT_EQ(ogv.rc, 0) << ogv.err;
+  EXPECT_GT(fs::file_size(dir_ / "m.ogv"), 1000u);
+}

@@ -27,8 +27,10 @@
 #include <QMenu>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QTest>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -480,4 +482,44 @@ TEST_F(SolverApp, ClosingTheWindowDuringARunCancelsItAndLeavesAReadableFolder) {
   EXPECT_TRUE(fs::exists(dir / "histories.csv"));
   EXPECT_TRUE(fs::exists(dir / si::driver::kCheckpointFile));
   w = std::make_unique<MainWindow>(); // for the fixture's tear-down
+}
+
+// Export animation: every frame held into a movie with a progress dialog that runs to its end;
+// ffprobe decodes the movie's 9 frames, and the first and last differ (the damage grows).
+TEST_F(App, ExportsAnAnimationOfEveryFrameWithAProgressDialog) {
+  ASSERT_TRUE(run_to_end());
+  ASSERT_EQ(w->results()->frame_count(), 9);
+  ASSERT_NE(action(*w, "actionExportAnimation"), nullptr);
+  fs::create_directories(test_root());
+  for (const char* ext : {".ogv", ".gif"}) {
+    const fs::path movie = test_root() / (std::string("impact") + ext);
+    ASSERT_TRUE(w->export_animation(QString::fromStdString(movie.string()), 320, 240))
+        << w->log_pane()->toPlainText().toStdString();
+    auto* progress = w->findChild<QProgressDialog*>("animationProgress");
+    ASSERT_NE(progress, nullptr);
+    EXPECT_EQ(progress->maximum(), 18) << "a range pass and a render pass over 9 frames";
+    EXPECT_EQ(progress->value(), 18);
+    const fs::path probe = test_root() / "probe.txt";
+    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=width,height,nb_read_frames -of csv=p=0 '" +
+                            movie.string() + "' > '" + probe.string() + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << "ffprobe (Debian package ffmpeg) on " << movie;
+    std::ifstream in(probe);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "320,240,9") << ext;
+    std::vector<std::string> md5;
+    const fs::path sums = test_root() / "md5.txt";
+    const std::string md5_cmd = "ffmpeg -v error -y -i '" + movie.string() +
+                                "' -f framemd5 -pix_fmt rgb24 '" + sums.string() + "'";
+    ASSERT_EQ(std::system(md5_cmd.c_str()), 0);
+    std::ifstream s(sums);
+    while (std::getline(s, line))
+      if (!line.empty() && line[0] != '#') md5.push_back(line.substr(line.rfind(',') + 1));
+    ASSERT_EQ(md5.size(), 9u) << ext;
+    std::sort(md5.begin(), md5.end());
+    EXPECT_EQ(std::unique(md5.begin(), md5.end()) - md5.begin(), 9) << ext << ": frames repeat";
+  }
+  EXPECT_FALSE(w->export_animation(QString::fromStdString((test_root() / "m.avi").string())));
+  EXPECT_NE(w->log_pane()->toPlainText().indexOf(".ogv, .mp4 or .gif"), -1);
 }

@@ -1,10 +1,15 @@
 // Plots rendered off-screen with VTK's charts: the curve's colour is in the image, and the run's
 // standard plot set picks the right columns and Wilbeck's 10 % porosity reference row.
+#include "io/results/history_io.hpp"
 #include "render/plots.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
+#include <regex>
 
 using namespace si;
 using namespace si::render;
@@ -80,7 +85,8 @@ TEST_F(Plots, RunPlotSetWithWilbeckReference) {
   std::vector<std::string> names;
   for (const auto& p : plots) names.push_back(p.first);
   EXPECT_EQ(names,
-            (std::vector<std::string>{"force", "reactions", "energy", "pressure_normalized"}));
+            (std::vector<std::string>{"force", "reactions", "energy_kinetic", "energy_internal",
+                                      "energy_total", "pressure_normalized"}));
   const PlotSpec& pn = plots.back().second;
   ASSERT_EQ(pn.series.size(), 2u);
   const Series& ref = pn.series[1];
@@ -89,8 +95,11 @@ TEST_F(Plots, RunPlotSetWithWilbeckReference) {
   EXPECT_DOUBLE_EQ(ref.y.front(), 15.14);
   EXPECT_NEAR(ref.y[5], 6.502e6 / (0.5 * 950 * 117.0 * 117.0), 1e-12);
   EXPECT_EQ(ref.x.back(), 1.0);
-  EXPECT_EQ(plots[2].second.series.size(), 3u); // energy_kinetic, energy_internal, energy_total
-  EXPECT_NEAR(plots[0].second.series[0].x.back(), 1.2, 1e-12); // ms
+  // The energy balance, one chart per term: energy_kinetic, energy_internal, energy_total.
+  for (int i : {2, 3, 4}) EXPECT_EQ(plots[static_cast<std::size_t>(i)].second.series.size(), 1u);
+  EXPECT_EQ(plots[2].second.series[0].label, "kinetic");
+  EXPECT_EQ(plots[2].second.y_unit, "J");
+  EXPECT_NEAR(plots[0].second.series[0].x.back(), 1.2e-3, 1e-15); // s, shown in ms
   // ctest may run this before the test that creates the folder.
   const auto dir = std::filesystem::path(SI_BINARY_DIR) / "test_output" / "render";
   std::filesystem::create_directories(dir);
@@ -128,7 +137,7 @@ TEST_F(Plots, CompareRunsOnCommonAxes) {
   ASSERT_EQ(f.series.size(), 2u);
   EXPECT_EQ(f.series[0].label, "plate_150");
   EXPECT_EQ(f.series[1].label, "ring_122");
-  EXPECT_NEAR(f.series[1].y[25], 22.0 * std::sin(1.5e3 * 5e-4), 1e-12); // kN
+  EXPECT_NEAR(f.series[1].y[25], 22.0e3 * std::sin(1.5e3 * 5e-4), 1e-9); // N, shown in kN
   const PlotSpec& r = plots[1].second;
   ASSERT_EQ(r.series.size(), 3u); // plate near, ring near, ring far; no edge_all
   EXPECT_EQ(r.series[0].label, "plate_150: probe_near");
@@ -139,4 +148,99 @@ TEST_F(Plots, CompareRunsOnCommonAxes) {
     for (const auto& s : spec.series) EXPECT_GT(count_near(im, s.colour, 30), 100) << s.label;
   }
   EXPECT_TRUE(compare_plots({{"empty", History{}}}).empty());
+}
+
+namespace {
+
+/// Dark grey pixels (legend and axis text is black; no series colour is this dark and grey).
+int dark_pixels(const Image& im, int x0, int y0, int x1, int y1) {
+  int n = 0;
+  for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(im.width, x1); ++x) {
+      const auto* p = im.rgba.data() + 4 * (static_cast<std::size_t>(y) * im.width + x);
+      const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+      n += hi < 90 && hi - lo < 25;
+    }
+  return n;
+}
+
+History balance_history() {
+  History h;
+  for (const char* c : {"time", "energy_shell_kinetic", "energy_euler_kinetic",
+                        "energy_shell_internal", "energy_shell_eroded", "energy_error_rel"})
+    h.add_column(c, "J");
+  for (int i = 0; i <= 100; ++i) {
+    const double t = 2e-3 * i / 100.0, a = i / 100.0;
+    h.append({t, 40.0 * a, 3178.0 * (1 - a), 900.0 * a * a, 12.0 * a, 1e-4 * a});
+  }
+  return h;
+}
+
+} // namespace
+
+// Each legend entry's name is drawn: every row of the legend box has dark text pixels, and the
+// rows are blank when the series have empty names (the test would see blank squares).
+TEST_F(Plots, EveryLegendEntryShowsItsName) {
+  io::RunInfo info;
+  info.case_name = "balance";
+  const auto plots = run_plots(balance_history(), info);
+  const auto kinetic = std::find_if(plots.begin(), plots.end(),
+                                    [](const auto& p) { return p.first == "energy_kinetic"; });
+  ASSERT_NE(kinetic, plots.end());
+  PlotSpec spec = kinetic->second;
+  ASSERT_EQ(spec.series.size(), 2u);
+  EXPECT_EQ(spec.series[0].label, "shell");
+  EXPECT_EQ(spec.series[1].label, "euler");
+  spec.series[0].label = "shell kinetic energy";
+  const RenderedPlot r = render_plot_with_legend(spec, 900, 600);
+  const auto [x0, y0, x1, y1] = r.legend_box;
+  ASSERT_GT(x1 - x0, 40);
+  ASSERT_GT(y1 - y0, 20);
+  const int rows = static_cast<int>(spec.series.size());
+  for (int k = 0; k < rows; ++k) {
+    const int top = y0 + (y1 - y0) * k / rows, bottom = y0 + (y1 - y0) * (k + 1) / rows;
+    EXPECT_GT(dark_pixels(r.image, x0 + 3, std::max(top, y0 + 3), x1 - 3, std::min(bottom, y1 - 3)),
+              20)
+        << spec.series[k].label;
+  }
+  // With blank names the legend box holds no text.
+  PlotSpec blank = spec;
+  for (auto& s : blank.series) s.label = " ";
+  const RenderedPlot b = render_plot_with_legend(blank, 900, 600);
+  const auto dir = std::filesystem::path(SI_BINARY_DIR) / "test_output" / "render";
+  std::filesystem::create_directories(dir);
+  r.image.save_png((dir / "plot_legend.png").string());
+  b.image.save_png((dir / "plot_legend_blank.png").string());
+  const auto [bx0, by0, bx1, by1] = b.legend_box; // inside its frame
+  EXPECT_LT(dark_pixels(b.image, bx0 + 3, by0 + 3, bx1 - 3, by1 - 3), 5);
+}
+
+TEST_F(Plots, AxesShowPrefixedUnitsOnRoundTicksAndTheChartExportsToSvgAndCsv) {
+  History h;
+  h.add_column("time", "s");
+  h.add_column("wall_force", "N");
+  for (int i = 0; i <= 50; ++i) h.append({2.1e-3 * i / 50, 351976.1 * std::sin(0.06 * i)});
+  io::RunInfo info;
+  info.case_name = "units";
+  const auto plots = run_plots(h, info);
+  ASSERT_EQ(plots.front().first, "force");
+  const auto dir = std::filesystem::path(SI_BINARY_DIR) / "test_output" / "render";
+  std::filesystem::create_directories(dir);
+  write_plot_svg(plots.front().second, dir / "plot_units.svg", 800, 500);
+  std::ifstream in(dir / "plot_units.svg");
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("force [kN]"), std::string::npos);
+  EXPECT_NE(svg.find("time [ms]"), std::string::npos);
+  EXPECT_TRUE(std::regex_search(svg, std::regex(">\\s*400\\s*<"))) << "a round tick in kN";
+  EXPECT_TRUE(std::regex_search(svg, std::regex(">\\s*1\\.5\\s*<"))) << "a round tick in ms";
+  EXPECT_NE(svg.find("wall_force"), std::string::npos) << "the legend's name";
+  EXPECT_EQ(svg.find("351976"), std::string::npos);
+  write_plot_csv(plots.front().second, dir / "plot_units.csv");
+  const History csv = io::read_history_csv(dir / "plot_units.csv");
+  ASSERT_EQ(csv.columns().size(), 2u);
+  EXPECT_EQ(csv.columns()[0].name + " [" + csv.columns()[0].unit + "]", "time [s]");
+  EXPECT_EQ(csv.columns()[1].name + " [" + csv.columns()[1].unit + "]", "wall_force [N]");
+  ASSERT_EQ(csv.rows(), 51u);
+  EXPECT_NEAR(csv.columns()[1].values[50], 351976.1 * std::sin(3.0), 1e-4); // N, 10 digits
 }
