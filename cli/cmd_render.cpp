@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fmt/core.h>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -71,6 +72,7 @@ std::optional<std::pair<double, double>> parse_range(const std::string& text) {
 struct RenderOptions {
   std::string run_dir, field, view = "iso", size = "1600x1200", output, sequence, range;
   double deform_scale = 1.0, fps = 10.0;
+  double until = std::numeric_limits<double>::infinity(); ///< --until (frames may start at t < 0)
   bool animate = false;
   int strip = 0;
   int frame = -1;
@@ -114,6 +116,18 @@ void set_scene_frame(render::OffscreenRenderer& renderer, const Frame& frame,
   }
 }
 
+/// Indices of the frames at or before --until (all without it), in order.
+std::vector<std::size_t> frames_until(const io::ResultReader& reader, double until) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < reader.frames().size(); ++i)
+    if (reader.frames()[i].time_s <= until) out.push_back(i);
+  if (out.empty())
+    throw InputError("", 0, "--until",
+                     fmt::format("no frame at or before {:g} s (the first is at {:g} s)", until,
+                                 reader.frames().front().time_s));
+  return out;
+}
+
 /// Without --range, the union of the frames' own colour ranges (a pass that builds each scene
 /// without drawing it), so that a colour means the same value in every frame of a movie or strip.
 void common_range(render::OffscreenRenderer& renderer, const io::ResultReader& reader,
@@ -135,19 +149,21 @@ void common_range(render::OffscreenRenderer& renderer, const io::ResultReader& r
 /// one camera and colour range for all, the colour bar on the last.
 void write_strip(const io::ResultReader& reader, const RenderOptions& o, render::SceneOptions scene,
                  bool field_given, std::pair<int, int> tile, const fs::path& file) {
-  const std::size_t n = reader.frames().size(), count = static_cast<std::size_t>(o.strip);
+  const std::vector<std::size_t> held = frames_until(reader, o.until);
+  const std::size_t n = held.size(), count = static_cast<std::size_t>(o.strip);
   std::vector<std::size_t> which;
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = count == 1 ? n - 1 : (k * (n - 1) + (count - 1) / 2) / (count - 1);
+    const std::size_t i = held[(k * (n - 1) + (count - 1) / 2) / (count - 1)];
     if (which.empty() || which.back() != i) which.push_back(i);
   }
   render::OffscreenRenderer renderer(tile.first, tile.second);
   scene.keep_camera = true;
   common_range(renderer, reader, which, o, scene, field_given);
+  constexpr int gap = 6; // white between the tiles
   render::Image strip;
-  strip.width = tile.first * static_cast<int>(which.size());
+  strip.width = (tile.first + gap) * static_cast<int>(which.size()) - gap;
   strip.height = tile.second;
-  strip.rgba.resize(4 * static_cast<std::size_t>(strip.width) * strip.height);
+  strip.rgba.assign(4 * static_cast<std::size_t>(strip.width) * strip.height, 255);
   for (std::size_t k = 0; k < which.size(); ++k) {
     const Frame frame = reader.load(which[k]);
     choose_field(scene, frame, o.field, field_given);
@@ -156,10 +172,10 @@ void write_strip(const io::ResultReader& reader, const RenderOptions& o, render:
     set_scene_frame(renderer, frame, scene);
     const render::Image im = renderer.render();
     const std::size_t row = 4 * static_cast<std::size_t>(tile.first);
+    const std::size_t x0 = k * static_cast<std::size_t>(tile.first + gap);
     for (int y = 0; y < tile.second; ++y)
       std::copy_n(im.rgba.data() + y * row, row,
-                  strip.rgba.data() + 4 * (static_cast<std::size_t>(y) * strip.width +
-                                           k * static_cast<std::size_t>(tile.first)));
+                  strip.rgba.data() + 4 * (static_cast<std::size_t>(y) * strip.width + x0));
   }
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
   strip.save_png(file.string());
@@ -174,9 +190,7 @@ void write_movie(const io::ResultReader& reader, const io::RunInfo& info, const 
     throw InputError("", 0, "-o", "--animate writes .ogv, .mp4 or .gif, got '" + o.output + "'");
   const int w = size.first & ~1, h = size.second & ~1; // even: Theora and H.264 need it
   render::OffscreenRenderer renderer(w, h);
-  const std::size_t n = reader.frames().size();
-  std::vector<std::size_t> all(n);
-  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  const std::vector<std::size_t> all = frames_until(reader, o.until);
   scene.keep_camera = true;
   common_range(renderer, reader, all, o, scene, field_given);
   std::unique_ptr<render::MovieWriter> movie;
@@ -185,7 +199,7 @@ void write_movie(const io::ResultReader& reader, const io::RunInfo& info, const 
   } catch (const std::runtime_error& e) {
     throw InputError("", 0, "-o", e.what()); // ffmpeg missing: exit 2 with the package to install
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i : all) {
     const Frame frame = reader.load(i);
     choose_field(scene, frame, o.field, field_given);
     scene.title = frame_title(info, frame, o);
@@ -206,7 +220,7 @@ void render_run(RenderOptions& o, bool field_given, bool size_given) {
   const io::ResultReader reader(run);
   if (reader.frames().empty())
     throw InputError((run / "results.pvd").string(), 0, "", "results.pvd lists no frame");
-  if (!size_given && (o.animate || o.strip > 0)) o.size = o.animate ? "800x600" : "440x560";
+  if (!size_given && (o.animate || o.strip > 0)) o.size = o.animate ? "800x600" : "520x320";
   const auto [w, h] = parse_image_size(o.size);
   const io::RunInfo info = io::read_run_info(run);
 
@@ -278,7 +292,7 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   auto* size_opt = cmd->add_option("--size", opt->size,
                                    "image size WxH (default 1600x1200; 800x600 for --animate, "
-                                   "440x560 a tile for --strip)");
+                                   "520x320 a tile for --strip)");
   auto* o = cmd->add_option("-o,--output", opt->output,
                             "PNG file (default RUN_DIR/images/<field>_<view>_NNNN.png)");
   auto* seq = cmd->add_option("--sequence", opt->sequence, "render every frame into this folder")
@@ -295,6 +309,8 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::Range(2, 8))
       ->excludes(seq)
       ->excludes(f);
+  cmd->add_option("--until", opt->until,
+                  "--strip and --animate: only the frames at or before this time, s");
   cmd->add_option("--range", opt->range,
                   "fixed colour range MIN:MAX (default: 0:1 for damage, else the frame's range)");
   cmd->add_option("--deform-scale", opt->deform_scale,

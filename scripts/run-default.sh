@@ -13,11 +13,11 @@ exe=build/release/cli/softimpact
 "$exe" run "$case_file" -o "runs/$name"
 "$exe" plot "runs/$name" -o "runs/$name/plots"
 "$exe" render "runs/$name" --view section --field pressure -o "runs/$name/images/final_section.png"
-"$exe" render "runs/$name" --view section --field pressure --strip 5 \
+"$exe" render "runs/$name" --view section --field pressure --strip 5 --until 1.2e-3 \
   -o "runs/$name/images/impact_strip.png"
-"$exe" render "runs/$name" --view section --field pressure --animate --size 480x540 --fps 8 \
+"$exe" render "runs/$name" --view section --field pressure --animate --size 480x300 --fps 8 \
   -o "runs/$name/images/impact.gif"
-"$exe" render "runs/$name" --view section --field pressure --animate --size 800x900 --fps 8 \
+"$exe" render "runs/$name" --view section --field pressure --animate --size 960x600 --fps 8 \
   -o "runs/$name/images/impact.ogv"
 echo "results: runs/$name (open runs/$name/results.pvd in ParaView;"
 echo "  the impact: runs/$name/images/impact_strip.png, impact.gif, impact.ogv)"

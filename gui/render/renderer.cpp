@@ -143,7 +143,8 @@ struct OffscreenRenderer::Impl {
   std::optional<std::pair<double, double>> range; ///< of the fringe drawn
   View view = View::iso;
   bool rendered = false;
-  bool framed = false; ///< the camera was set for a frame (keep_camera keeps it)
+  bool framed = false;   ///< the camera was set for a frame (keep_camera keeps it)
+  bool parallel = false; ///< parallel projection (a section coloured by a grid field)
   int width = 0, height = 0;
 
   Impl(int w, int h) {
@@ -411,9 +412,25 @@ struct OffscreenRenderer::Impl {
     wall_box->SetBounds(lo[0], hi[0], lo[1], hi[1], -t, 0.0);
   }
 
+  /// The bounds the camera fits; for a coloured section, the gelatin and half the wall's width
+  /// (the wall, as wide as the grid, runs on past the image's edges).
+  void view_bounds(double b[6]) {
+    const bool wall = wall_actor->GetVisibility() && view == View::section && parallel;
+    if (wall) wall_actor->VisibilityOff();
+    renderer->ComputeVisiblePropBounds(b);
+    if (!wall) return;
+    wall_actor->VisibilityOn();
+    double w[6];
+    wall_actor->GetBounds(w);
+    if (!(b[1] >= b[0])) std::copy(w, w + 6, b);
+    b[0] = std::min(b[0], 0.25 * (w[0] - w[1]));
+    b[1] = std::max(b[1], 0.25 * (w[1] - w[0]));
+    b[4] = std::min(b[4], w[4]);
+  }
+
   void apply_view() {
     double b[6];
-    renderer->ComputeVisiblePropBounds(b);
+    view_bounds(b);
     if (!(b[1] >= b[0])) {
       renderer->ResetCamera();
       return;
@@ -439,11 +456,19 @@ struct OffscreenRenderer::Impl {
     }
     cam->SetPosition(c[0] + dir[0], c[1] + dir[1], c[2] + dir[2]);
     cam->SetViewUp(up);
-    cam->ParallelProjectionOff();
+    // A coloured cut face is seen square on, without perspective (the wall's top stays hidden).
+    cam->SetParallelProjection(view == View::section && parallel);
     renderer->ResetCamera(b);
-    cam->Zoom(view == View::iso ? 1.05 : 1.15);
-    // The oblique view is wider than tall: shift it left, clear of the colour bar.
-    cam->SetWindowCenter(view == View::iso ? 0.16 : 0.0, 0.0);
+    const bool face = view == View::section && parallel;
+    if (face) { // the bounds (x across, z up) fill the left 80 %, clear of the colour bar
+      const double aspect = 0.8 * width / std::max(1, height);
+      cam->SetParallelScale(0.54 * std::max(b[5] - b[4], (b[1] - b[0]) / aspect));
+    } else {
+      cam->Zoom(view == View::iso ? 1.05 : 1.15);
+    }
+    // The oblique view and the coloured section are wider than tall: shift them left, clear of
+    // the colour bar.
+    cam->SetWindowCenter(view == View::iso ? 0.16 : face ? 0.18 : 0.0, 0.0);
     renderer->ResetCameraClippingRange();
   }
 
@@ -462,6 +487,10 @@ struct OffscreenRenderer::Impl {
     }
     double y0 = 0.0;
     if (lo <= hi && !(lo <= 0.0 && 0.0 <= hi)) y0 = 0.5 * (lo + hi);
+    // A symmetric model's grid starts on the cut (y = 0): a cut on its boundary finds no cells
+    // (the gelatin's face was missing), so cut a quarter cell inside.
+    if (f.grid && std::abs(f.grid->origin[1] - y0) <= 1e-9 * f.grid->spacing[1])
+      y0 += 0.25 * f.grid->spacing[1];
     section_plane->SetOrigin(0, y0, 0);
     section_plane->SetNormal(0, 1, 0);
     shell_mapper->AddClippingPlane(section_plane);
@@ -528,6 +557,7 @@ void OffscreenRenderer::set_frame(const Frame& frame, const SceneOptions& option
   m.mirror(frame, options);
   m.title->SetInput(options.title.c_str());
   const bool same_view = m.view == options.view && m.framed;
+  m.parallel = face_fringe;
   m.view = options.view;
   if (options.keep_camera && same_view) return;
   m.apply_view();

@@ -481,3 +481,36 @@ TEST_F(CliTest, RenderAnimateWithoutFfmpegNamesThePackage) {
   EXPECT_EQ(ogv.rc, 0) << ogv.err;
   EXPECT_GT(fs::file_size(dir_ / "m.ogv"), 1000u);
 }
+
+// softimpact render --strip: N frames side by side (6 px apart) in one PNG of N tiles; --until
+// keeps the frames at or before a time; bad counts and an --until before the first frame exit 2.
+TEST_F(CliTest, RenderStripPutsFramesSideBySide) {
+  const fs::path run_dir = dir_ / "run";
+  {
+    si::io::ResultWriter w(run_dir);
+    for (int k = 0; k < 6; ++k) w.write_frame(si::test::history_frame(k, true));
+  }
+  auto png_size = [](const std::string& png) { // IHDR: width and height, big-endian, at 16
+    auto be = [&](std::size_t o) {
+      return (static_cast<unsigned char>(png[o]) << 24) |
+             (static_cast<unsigned char>(png[o + 1]) << 16) |
+             (static_cast<unsigned char>(png[o + 2]) << 8) | static_cast<unsigned char>(png[o + 3]);
+    };
+    return png.size() > 24 ? std::pair<int, int>(be(16), be(20)) : std::pair<int, int>(0, 0);
+  };
+  const fs::path strip = dir_ / "strip.png";
+  const Result r = run(fmt::format("render '{}' --strip 3 --view section --field pressure "
+                                   "--size 200x150 -o '{}'",
+                                   run_dir.string(), strip.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("(3 frames)"), std::string::npos) << r.out;
+  EXPECT_EQ(png_size(slurp(strip)), (std::pair<int, int>(3 * 200 + 2 * 6, 150)));
+  const Result until = run(fmt::format("render '{}' --strip 8 --until 1e-4 --size 100x80 -o '{}'",
+                                       run_dir.string(), strip.string()));
+  ASSERT_EQ(until.rc, 0) << until.err;
+  EXPECT_NE(until.out.find("(3 frames)"), std::string::npos) << "t = 0, 5e-5, 1e-4: " << until.out;
+  EXPECT_EQ(png_size(slurp(strip)).first, 3 * 100 + 2 * 6);
+  EXPECT_EQ(run(fmt::format("render '{}' --strip 1", run_dir.string())).rc, 2);
+  const Result early = run(fmt::format("render '{}' --strip 3 --until -1e-3", run_dir.string()));
+  EXPECT_EQ(early.rc, 2);
+}

@@ -362,3 +362,87 @@ TEST_F(Render, MirrorImagesShowTheWholeTargetOfASymmetricRun) {
   EXPECT_EQ(hole_at_centre(quarter, {true, true}), 49);
   EXPECT_EQ(hole_at_centre(quarter, {true, false}), 0); // half: the hole at an edge's middle
 }
+
+namespace {
+/// Pixels within 12 of some colour of the sequential map (t sampled in 1/64 steps).
+int map_pixels(const Image& im) {
+  int n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      for (int k = 0; k <= 64; ++k)
+        if (dist(px(im, x, y), sequential_colour(k / 64.0)) <= 12) {
+          ++n;
+          break;
+        }
+  return n;
+}
+
+/// A quarter model's frame: the grid starts on the symmetry planes x = 0 and y = 0, the pressure
+/// of the gelatin rising with height, no shell (a rigid-plate run).
+Frame quarter_frame() {
+  Frame f;
+  f.time = 3e-4;
+  test::GridSpec g;
+  g.nx = g.ny = 10;
+  g.nz = 32;
+  GridFrame grid = test::synthetic_grid(g);
+  grid.origin = {0.0, 0.0, 0.0};
+  for (int k = 0; k < g.nz; ++k) // the synthetic cylinder was centred: move it onto the corner
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const double x = (i + 0.5) * g.cell_m, y = (j + 0.5) * g.cell_m, z = (k + 0.5) * g.cell_m;
+        const bool in = x * x + y * y < g.radius_m * g.radius_m && z > 0.004 && z < 0.131;
+        const std::size_t c = static_cast<std::size_t>((k * g.ny + j) * g.nx + i);
+        grid.cell_fields[0].values[c] = in ? 1.0 : 0.0;     // vf_gelatin
+        grid.cell_fields[3].values[c] = in ? 2e7 * z : 0.0; // pressure, up to 2.6 MPa
+      }
+  f.grid = grid;
+  return f;
+}
+} // namespace
+
+// The default job's picture: the section of a quarter model's gelatin coloured by pressure (the
+// cut lies inside the grid, which starts on it), mirrored across x = 0, the colour bar in MPa
+// (range kept in Pa), and the rigid wall under it.
+TEST_F(Render, SectionFaceColouredByAGridFieldWithTheWall) {
+  OffscreenRenderer r(W, H);
+  SceneOptions o;
+  o.view = View::section;
+  o.field = "";
+  o.mirror = {true, true};
+  const Frame f = quarter_frame();
+  r.set_frame(f, o);
+  const Image flat = r.render();
+  EXPECT_LT(map_pixels(flat), 200) << "no fringe asked for";
+  EXPECT_FALSE(r.colour_range().has_value());
+  o.section_field = "pressure";
+  r.set_frame(f, o);
+  const Image p = r.render();
+  save_for_inspection(p, "section_pressure.png");
+  const auto range = r.colour_range();
+  ASSERT_TRUE(range.has_value());
+  EXPECT_NEAR(range->second, 2e7 * 0.1275, 2e7 * 0.006) << "Pa: the top cells' pressure";
+  const auto bar = r.colour_bar_box();
+  int face = 0, left = 0; // map-coloured pixels left of the bar, and left of the axis x = 0
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < bar[0]; ++x)
+      for (int k = 0; k <= 64; ++k)
+        if (dist(px(p, x, y), sequential_colour(k / 64.0)) <= 12) {
+          ++face;
+          left += x < W * 0.41; // the view is shifted left of the bar: its axis near 0.41 W
+          break;
+        }
+  EXPECT_GT(face, 4000) << "the cut face carries the pressure colours";
+  EXPECT_GT(left, face / 4) << "mirrored across x = 0";
+  // The wall: grey under the gelatin, only when asked for.
+  const std::array<double, 3> grey{0.45, 0.46, 0.50};
+  const int without = count_near(p, grey, 30);
+  o.wall = true;
+  r.set_frame(f, o);
+  const Image walled = r.render();
+  EXPECT_GT(count_near(walled, grey, 30), without + W * 5) << "a slab across the view";
+  // --range is in Pa while the bar shows MPa: the same colours for the same range.
+  o.range = std::pair{0.0, 2e7 * 0.1275};
+  r.set_frame(f, o);
+  EXPECT_EQ(r.colour_range()->second, 2e7 * 0.1275);
+}
