@@ -16,7 +16,12 @@ UnitScale si_prefix(double max_abs, const std::string& unit) {
   } else if (unit == "s" || unit == "m") {
     bottom = -3;
   } else {
-    return {1.0, unit};
+    // No prefix: very small or large values get a power of ten in the unit instead ("1e-15 %").
+    if (!(max_abs > 0) || !std::isfinite(max_abs) || (max_abs >= 1e-2 && max_abs < 1e4))
+      return {1.0, unit};
+    const int e = 3 * static_cast<int>(std::floor(std::log10(max_abs) / 3.0 + 1e-12));
+    const std::string rest = unit.empty() || unit == "1" ? "" : " " + unit;
+    return {std::pow(10.0, -e), fmt::format("1e{}", e) + rest};
   }
   if (!(max_abs > 0) || !std::isfinite(max_abs)) return {1.0, unit};
   const int p =
@@ -49,6 +54,20 @@ NiceAxis nice_axis(double lo, double hi, const std::string& unit, int max_ticks)
   const auto k1 = static_cast<long long>(std::ceil(shi / a.step - 1e-9));
   for (long long k = k0; k <= k1; ++k) a.ticks.push_back(static_cast<double>(k) * a.step);
   if (a.ticks.size() < 2) a.ticks.push_back(a.ticks.back() + a.step);
+  // The view ends at the outer tick when the data come within half a step of it, else just past
+  // the data (2 % of the span): -0.03 .. 2.17 ms shows -0.07 .. 2.21, ticks 0 .. 2.
+  const double pad = 0.02 * (shi - slo);
+  a.view_lo = slo - a.ticks.front() <= 0.5 * a.step ? a.ticks.front() : slo - pad;
+  a.view_hi = a.ticks.back() - shi <= 0.5 * a.step ? a.ticks.back() : shi + pad;
+  std::vector<double> inside;
+  for (double v : a.ticks)
+    if (v >= a.view_lo - 1e-9 * a.step && v <= a.view_hi + 1e-9 * a.step) inside.push_back(v);
+  if (inside.size() >= 2) {
+    a.ticks = std::move(inside);
+  } else { // a range within one step: the covering ticks
+    a.view_lo = a.ticks.front();
+    a.view_hi = a.ticks.back();
+  }
   a.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(a.step) + 1e-9)));
   return a;
 }

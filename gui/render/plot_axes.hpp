@@ -14,21 +14,25 @@ struct UnitScale {
 };
 
 /// The prefix that puts `max_abs` (in `unit`) in [1, 1000): N, Pa, J and W up to G, down to n;
-/// s and m from their base down (no ks, no km); other units ("1", "%", "m/s", "kg") unchanged.
+/// s and m from their base down (no ks, no km). Other units ("1", "%", "m/s", "kg") keep no
+/// prefix, but below 0.01 or from 1e4 take a power of ten: 2e-15 % -> {1e15, "1e-15 %"}.
 UnitScale si_prefix(double max_abs, const std::string& unit);
 
 /// The smallest 1, 2 or 5 times a power of ten that is >= raw (raw > 0).
 double nice_step(double raw);
 
-/// Axis of data in [lo, hi] (SI unit `unit`): scale, round ticks covering the data in the shown
-/// unit (at most max_ticks + 1 of them), and the decimals their labels need.
+/// Axis of data in [lo, hi] (SI unit `unit`): scale, the view range and the round ticks in it
+/// (shown unit), and the decimals their labels need. The view ends at the round tick beyond the
+/// data when the data come within half a step of it (0 .. 351976 N: 0 .. 400 kN), else just past
+/// the data (-25440 N: -33 kN, ticks from 0).
 struct NiceAxis {
   UnitScale scale;
   double step = 1.0;
-  std::vector<double> ticks; ///< shown unit, ascending; front() <= lo * factor, back() >= hi
+  std::vector<double> ticks; ///< shown unit, ascending, multiples of step within the view
   int decimals = 0;
-  double lo() const { return ticks.front(); }
-  double hi() const { return ticks.back(); }
+  double view_lo = 0, view_hi = 1;
+  double lo() const { return view_lo; }
+  double hi() const { return view_hi; }
   std::string label(double shown_value) const; ///< "150", "0.5", "-100"
 };
 NiceAxis nice_axis(double lo, double hi, const std::string& unit, int max_ticks = 6);

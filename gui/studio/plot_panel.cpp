@@ -178,7 +178,7 @@ void PlotPanel::rescale(Chart& c) {
   auto set = [](QValueAxis* a, const si::render::NiceAxis& n, const QString& title) {
     a->setTickType(QValueAxis::TicksFixed); // while the range changes (fixed_ticks)
     a->setRange(n.lo(), n.hi());
-    a->setTickAnchor(n.lo());
+    a->setTickAnchor(n.ticks.front());
     a->setTickInterval(n.step);
     a->setTickType(QValueAxis::TicksDynamic);
     a->setLabelFormat(QString("%.%1f").arg(n.decimals));

@@ -83,7 +83,9 @@ TEST_F(Charts, OneChartPerEnergyTermWithPrefixedUnitsOnRoundTicks) {
   EXPECT_FALSE(names.contains("chartHistory"));
   const auto& r = panel->axis("chartReactions");
   EXPECT_EQ(r.scale.unit, "kN");
-  EXPECT_EQ(r.ticks, (std::vector<double>{-100, 0, 100, 200, 300, 400}));
+  EXPECT_EQ(r.ticks, (std::vector<double>{0, 100, 200, 300, 400}));
+  EXPECT_LT(r.lo(), -25.44) << "the view reaches just below the data";
+  EXPECT_GT(r.lo(), -40.0);
   EXPECT_EQ(panel->axis("chartReactions", true).scale.unit, "ms");
   EXPECT_DOUBLE_EQ(panel->axis("chartReactions", true).step, 0.5);
   EXPECT_EQ(panel->axis("chartEnergy_kinetic").scale.unit, "kJ");

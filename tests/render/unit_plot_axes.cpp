@@ -13,18 +13,29 @@ TEST(PlotAxes, ReactionInNewtonsBecomesKilonewtonsOnRoundTicks) {
   EXPECT_DOUBLE_EQ(a.scale.factor, 1e-3);
   EXPECT_EQ(a.ticks, (std::vector<double>{0, 100, 200, 300, 400}));
   EXPECT_EQ(a.label(a.ticks[1]), "100");
-  // The range: -25440.2 .. 351976.1 N.
+  EXPECT_EQ(a.lo(), 0);
+  EXPECT_EQ(a.hi(), 400) << "the data reach within half a step of 400";
+  // The range: -25440.2 .. 351976.1 N: -100 is too far below to show.
   const NiceAxis b = nice_axis(-25440.2, 351976.1, "N");
   EXPECT_EQ(b.scale.unit, "kN");
-  EXPECT_EQ(b.ticks, (std::vector<double>{-100, 0, 100, 200, 300, 400}));
+  EXPECT_EQ(b.ticks, (std::vector<double>{0, 100, 200, 300, 400}));
+  EXPECT_NEAR(b.lo(), -25.4402 - 0.02 * 377.4163, 1e-9);
+  EXPECT_EQ(b.hi(), 400);
 }
 
 TEST(PlotAxes, TimePressureLengthAndEnergyPrefixes) {
   const NiceAxis t = nice_axis(0.0, 2.1e-3, "s");
   EXPECT_EQ(t.scale.unit, "ms");
-  ASSERT_EQ(t.ticks.size(), 6u);
+  ASSERT_EQ(t.ticks.size(), 5u);
   EXPECT_DOUBLE_EQ(t.step, 0.5);
-  EXPECT_DOUBLE_EQ(t.ticks.back(), 2.5);
+  EXPECT_DOUBLE_EQ(t.ticks.back(), 2.0);
+  EXPECT_NEAR(t.hi(), 2.1 * 1.02, 1e-12)
+      << "2.5 is 0.4 steps past the data: the view stops at 2.14";
+  // A rigid-plate run starts before contact: the view starts just before, the ticks at 0.
+  const NiceAxis r = nice_axis(-2.56e-5, 2.171e-3, "s");
+  EXPECT_EQ(r.ticks.front(), 0.0);
+  EXPECT_GT(r.lo(), -0.1);
+  EXPECT_LT(r.lo(), -0.0256);
   EXPECT_EQ(t.decimals, 1);
   EXPECT_EQ(t.label(1.5), "1.5");
   EXPECT_EQ(nice_axis(-2e8, 1.5e7, "Pa").scale.unit, "MPa");
@@ -37,6 +48,13 @@ TEST(PlotAxes, TimePressureLengthAndEnergyPrefixes) {
   EXPECT_EQ(nice_axis(0, 0.4, "1").scale.unit, "1");
   EXPECT_DOUBLE_EQ(nice_axis(0, 0.4, "1").scale.factor, 1.0);
   EXPECT_EQ(nice_axis(0, 250, "m/s").scale.unit, "m/s");
+  // No prefix for a ratio or %: a power of ten instead when tiny (an energy error of 1e-15).
+  const NiceAxis e = nice_axis(-1.4e-13, 3.1e-13, "%");
+  EXPECT_EQ(e.scale.unit, "1e-15 %");
+  EXPECT_DOUBLE_EQ(e.scale.factor, 1e15);
+  EXPECT_EQ(e.label(e.ticks.back()), "300");
+  EXPECT_EQ(nice_axis(0, 3e-5, "1").scale.unit, "1e-6");
+  EXPECT_EQ(nice_axis(0, 2e6, "1").scale.unit, "1e6");
 }
 
 TEST(PlotAxes, StepsAreOneTwoOrFiveTimesAPowerOfTen) {
@@ -51,10 +69,15 @@ TEST(PlotAxes, StepsAreOneTwoOrFiveTimesAPowerOfTen) {
       const double m = a.step / std::pow(10.0, std::floor(std::log10(a.step) + 1e-9));
       EXPECT_TRUE(std::abs(m - 1) < 1e-9 || std::abs(m - 2) < 1e-9 || std::abs(m - 5) < 1e-9)
           << a.step;
-      EXPECT_LE(a.lo(), lo);
-      EXPECT_GE(a.hi(), lo + span);
+      const double f = a.scale.factor; // 99000 with no unit is shown as 99 [1e3]
+      EXPECT_LE(a.lo(), lo * f + 1e-12);
+      EXPECT_GE(a.hi(), (lo + span) * f - 1e-12);
+      EXPECT_LE(a.lo(), a.ticks.front());
+      EXPECT_GE(a.hi(), a.ticks.back());
+      EXPECT_LE(a.ticks.front() - a.lo(), a.step);
+      EXPECT_LE(a.hi() - a.ticks.back(), a.step);
       EXPECT_LE(a.ticks.size(), 7u);
-      EXPECT_GE(a.ticks.size(), 3u) << lo << " + " << span;
+      EXPECT_GE(a.ticks.size(), 2u) << lo << " + " << span;
       for (double v : a.ticks) EXPECT_NEAR(std::remainder(v, a.step), 0.0, 1e-9 * a.step);
     }
 }
