@@ -11,6 +11,7 @@
 #include <QLineSeries>
 #include <QPainter>
 #include <QScrollArea>
+#include <QStyle>
 #include <QSvgGenerator>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -55,6 +56,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   scroll->setWidget(box);
   outer->addWidget(scroll);
+  // The charts' width (plot and side legend) and the scroll bar: the splitter keeps at least that.
+  setMinimumWidth(kChartWidth + style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4);
   make_chart(0, tr("Contact force"), "chartForce", tr("force"), "N");
   make_chart(1, tr("Boundary reactions"), "chartReactions", tr("reaction"), "N");
   for (int e = 0; e < si::render::kEnergyCharts; ++e) {
@@ -95,7 +98,7 @@ void PlotPanel::make_chart(int i, const QString& title, const QString& name,
   c.view->setObjectName(name);
   c.view->setRenderHint(QPainter::Antialiasing);
   c.view->setMinimumHeight(220);
-  c.view->setMinimumWidth(440);
+  c.view->setMinimumWidth(kChartWidth);
   add_export_actions(i);
 }
 
@@ -143,7 +146,7 @@ void PlotPanel::reset_chart(Chart& c) {
   c.cursor->attachAxis(c.y);
   c.chart->legend()->markers(c.cursor).first()->setVisible(false);
   rescale(c);
-  c.view->setVisible(&c - charts_ < 2); // force and reactions always; the others when used
+  c.view->setVisible(false); // shown when a series is added
 }
 
 void PlotPanel::clear() {

@@ -80,6 +80,7 @@ private:
   static constexpr int kEnergy0 = 2;                                    ///< first energy chart
   static constexpr int kHistory = kEnergy0 + si::render::kEnergyCharts; ///< element/node history
   static constexpr int kCharts = kHistory + 1;
+  static constexpr int kChartWidth = 460; ///< minimum, px: the plot and its side legend
   void make_chart(int i, const QString& title, const QString& name, const QString& quantity,
                   const std::string& unit);
   void add_export_actions(int i);

@@ -11,6 +11,8 @@
 #include <QImage>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QScrollArea>
+#include <QSplitter>
 #include <QTest>
 #include <cmath>
 #include <filesystem>
@@ -206,4 +208,32 @@ TEST(ChartsLive, RefreshesFromRowsOfTinyEnergiesWithRoundAxes) {
   EXPECT_EQ(panel.axis("chartEnergy_hourglass").scale.unit, "nJ"); // the smallest prefix
   EXPECT_LT(panel.axis("chartForce", true).lo(), -0.02);           // ms, before contact
   EXPECT_EQ(panel.series_points("energy_hourglass"), 4);
+}
+
+// In the window's splitter (view 3 : plots 2) the panel keeps room for the charts and their side
+// legends: no chart is wider than the scroll area shows (the legend would be cut off unseen).
+TEST(ChartsInAWindow, TheSplitterKeepsTheChartsAndLegendsInView) {
+  QSplitter split(Qt::Horizontal);
+  auto* view = new QWidget(&split);
+  auto* panel = new PlotPanel(&split);
+  split.addWidget(view);
+  split.addWidget(panel);
+  split.setStretchFactor(0, 3);
+  split.setStretchFactor(1, 2);
+  split.resize(1000, 800);
+  split.show();
+  panel->set_history(coupled_history());
+  QApplication::processEvents();
+  QTest::qWait(50);
+  auto* scroll = panel->findChild<QScrollArea*>("plotScroll");
+  ASSERT_NE(scroll, nullptr);
+  const int shown = scroll->viewport()->width();
+  for (const QString& name : panel->chart_names()) {
+    auto* chart_view = panel->findChild<QChartView*>(name);
+    ASSERT_NE(chart_view, nullptr);
+    EXPECT_LE(chart_view->geometry().right(), shown) << name.toStdString() << " is cut off";
+    const QRectF legend = panel->chart(name)->legend()->geometry();
+    EXPECT_LE(legend.right(), chart_view->width()) << name.toStdString();
+    EXPECT_GT(legend.width(), 60) << name.toStdString();
+  }
 }
