@@ -285,7 +285,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--time", opt->time, "time in s; the nearest frame is drawn")->excludes(f);
   auto* field_opt =
       cmd->add_option("--field", opt->field,
-                      "shell cell or point field (default damage_mean); '' for a plain surface");
+                      "shell cell or point field (default damage_mean); '' for a plain surface; in "
+                      "the section view a grid field (pressure) colours the gelatin's cut face");
   cmd->add_option("--component", opt->component, "vector component (default: magnitude)");
   cmd->add_option("--view", opt->view, "iso | front | back | section")
       ->check(CLI::IsMember({"iso", "front", "back", "section"}))
@@ -297,16 +298,18 @@ void add_render_command(CLI::App& app) {
                             "PNG file (default RUN_DIR/images/<field>_<view>_NNNN.png)");
   auto* seq = cmd->add_option("--sequence", opt->sequence, "render every frame into this folder")
                   ->excludes(o);
-  cmd->add_flag("--animate", opt->animate,
-                "render every frame into the movie -o names: .ogv (VTK's Ogg Theora writer), "
-                ".mp4 or .gif (ffmpeg)")
-      ->excludes(seq)
-      ->excludes(f);
+  auto* animate =
+      cmd->add_flag("--animate", opt->animate,
+                    "render every frame into the movie -o names: .ogv (VTK's Ogg Theora writer), "
+                    ".mp4 or .gif (ffmpeg)")
+          ->excludes(seq)
+          ->excludes(f);
   cmd->add_option("--fps", opt->fps, "frames per second of --animate")->capture_default_str();
   cmd->add_option("--strip", opt->strip,
                   "N frames (2..8) evenly over the run side by side in one PNG (-o), time labels, "
                   "one colour bar; --size is one tile's")
       ->check(CLI::Range(2, 8))
+      ->excludes(animate)
       ->excludes(seq)
       ->excludes(f);
   cmd->add_option("--until", opt->until,
