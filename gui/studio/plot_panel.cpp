@@ -6,6 +6,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QFileDialog>
+#include <QFontMetrics>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -56,8 +57,6 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   scroll->setWidget(box);
   outer->addWidget(scroll);
-  // The charts' width (plot and side legend) and the scroll bar: the splitter keeps at least that.
-  setMinimumWidth(kChartWidth + style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4);
   make_chart(0, tr("Contact force"), "chartForce", tr("force"), "N");
   make_chart(1, tr("Boundary reactions"), "chartReactions", tr("reaction"), "N");
   for (int e = 0; e < si::render::kEnergyCharts; ++e) {
@@ -88,7 +87,10 @@ void PlotPanel::make_chart(int i, const QString& title, const QString& name,
   c.chart->setTitle(title);
   // A side legend: one entry per line with its whole name (a bottom legend cuts names short).
   c.chart->legend()->setAlignment(Qt::AlignRight);
-  c.chart->legend()->setShowToolTips(true);
+  c.chart->legend()->setShowToolTips(true);      // the whole name, should one still be cut short
+  QFont legend_font = c.chart->legend()->font(); // Qt gives a side legend 40 % of the chart
+  legend_font.setPointSizeF(legend_font.pointSizeF() * 0.85);
+  c.chart->legend()->setFont(legend_font);
   c.x = new QValueAxis(c.chart);
   c.y = new QValueAxis(c.chart);
   for (auto* a : {c.x, c.y}) a->setMinorTickCount(0);
@@ -98,7 +100,6 @@ void PlotPanel::make_chart(int i, const QString& title, const QString& name,
   c.view->setObjectName(name);
   c.view->setRenderHint(QPainter::Antialiasing);
   c.view->setMinimumHeight(220);
-  c.view->setMinimumWidth(kChartWidth);
   add_export_actions(i);
 }
 
@@ -137,6 +138,7 @@ void PlotPanel::reset_chart(Chart& c) {
   fixed_ticks(c.x, c.y);
   c.chart->removeAllSeries(); // deletes them, the cursor too
   c.data.clear();
+  c.view->setMinimumHeight(220);
   c.cursor = new QLineSeries();
   c.cursor->setName("cursor");
   c.cursor->setObjectName("cursor");
@@ -149,8 +151,17 @@ void PlotPanel::reset_chart(Chart& c) {
   c.view->setVisible(false); // shown when a series is added
 }
 
+void PlotPanel::set_chart_width(int w) {
+  chart_width_ = std::min(w, 900); // longer names: cut, the tooltip shows them whole
+  for (auto& c : charts_)
+    if (c.view) c.view->setMinimumWidth(chart_width_);
+  // The charts and the scroll bar: the splitter keeps at least that for the panel.
+  setMinimumWidth(chart_width_ + style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4);
+}
+
 void PlotPanel::clear() {
   runs_.clear();
+  set_chart_width(kChartWidth);
   for (int i = 0; i < kHistory; ++i) reset_chart(charts_[i]);
 }
 
@@ -215,6 +226,13 @@ void PlotPanel::add_series(Chart& c, const QString& name, const QString& shown, 
       marker->setLabelBrush(s->isVisible() ? Qt::black : Qt::gray);
     });
   c.data.emplace_back(s, std::move(pts));
+  // Wide enough for the whole name: Qt gives a side legend at most 40 % of the chart, and the
+  // marker and margins take about 50 px of it.
+  const QFontMetrics fm(c.chart->legend()->font());
+  set_chart_width(
+      std::max(chart_width_, static_cast<int>((fm.horizontalAdvance(shown) + 50) / 0.4)));
+  // Tall enough for one legend line per curve (a compared run doubles them).
+  c.view->setMinimumHeight(std::max(220, 90 + 20 * static_cast<int>(c.data.size())));
   c.view->setVisible(true);
 }
 

@@ -91,6 +91,8 @@ private:
   void update_cursor(Chart& c);
   int chart_index(const QString& name) const;
   int chart_of(const std::string& column, const std::string& unit) const;
+  void set_chart_width(int w); ///< the charts' minimum width, the panel's with them
+  int chart_width_ = kChartWidth;
   Chart charts_[kCharts];
   std::vector<std::pair<QString, si::History>> runs_;
   double cursor_s_ = 0;

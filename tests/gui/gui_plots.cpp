@@ -103,20 +103,26 @@ TEST_F(Charts, OneChartPerEnergyTermWithPrefixedUnitsOnRoundTicks) {
 // Each legend entry's text is drawn in full: the pixels that change when the label is drawn
 // transparent are dark, and they span the width its font gives the whole name (an elided
 // "reaction_pr..." or an empty square would be narrower).
-TEST_F(Charts, EveryLegendEntryDrawsItsWholeName) {
+namespace {
+/// For every legend entry of every chart shown: the pixels that change when its label is drawn
+/// transparent (its text) are dark and span 90 % of the width its font gives the whole name.
+/// Returns the number of entries checked.
+int check_legend_text(PlotPanel& panel) {
   int entries = 0;
-  for (const QString& name : panel->chart_names()) {
-    QChart* chart = panel->chart(name);
-    ASSERT_NE(chart, nullptr);
+  for (const QString& name : panel.chart_names()) {
+    QChart* chart = panel.chart(name);
+    EXPECT_NE(chart, nullptr);
+    if (!chart) continue;
     const QFontMetrics fm(chart->legend()->font());
     for (QLegendMarker* m : chart->legend()->markers()) {
       if (!m->isVisible()) continue; // the cursor
-      const QImage with = panel->chart_image(name);
+      const QImage with = panel.chart_image(name);
       const QBrush brush = m->labelBrush();
       m->setLabelBrush(Qt::transparent);
-      const QImage without = panel->chart_image(name);
+      const QImage without = panel.chart_image(name);
       m->setLabelBrush(brush);
-      ASSERT_EQ(with.size(), without.size());
+      EXPECT_EQ(with.size(), without.size());
+      if (with.size() != without.size()) continue;
       int changed = 0, dark = 0, x0 = with.width(), x1 = -1;
       for (int y = 0; y < with.height(); ++y) {
         const auto* wa = reinterpret_cast<const QRgb*>(with.constScanLine(y));
@@ -125,19 +131,32 @@ TEST_F(Charts, EveryLegendEntryDrawsItsWholeName) {
           const QRgb a = wa[x];
           if (a == wb[x]) continue;
           ++changed;
-          dark += qGray(a) < 110;
+          dark += qGray(a) < 140;
           x0 = std::min(x0, x);
           x1 = std::max(x1, x);
         }
       }
       const std::string label = (name + ": " + m->label()).toStdString();
       EXPECT_GT(dark, 15) << label;
-      EXPECT_GT(dark, changed / 4) << label;
+      EXPECT_GT(dark, changed / 6) << label; // text: dark, with grey anti-aliasing
       EXPECT_GE(x1 - x0 + 2, 0.9 * fm.horizontalAdvance(m->label())) << label << " is cut short";
       ++entries;
     }
   }
-  EXPECT_EQ(entries, 16);
+  return entries;
+}
+} // namespace
+
+TEST_F(Charts, EveryLegendEntryDrawsItsWholeName) {
+  EXPECT_EQ(check_legend_text(*panel), 16);
+}
+
+// Compare mode: a second run's curves join with their run's name in front; still whole names.
+TEST_F(Charts, EveryLegendEntryOfTwoComparedRunsDrawsItsWholeName) {
+  panel->add_history(coupled_history(), "plate_150_v2");
+  QApplication::processEvents();
+  EXPECT_EQ(panel->series_names().size(), 32);
+  EXPECT_EQ(check_legend_text(*panel), 32);
 }
 
 TEST_F(Charts, EachChartExportsToPngSvgAndCsv) {
