@@ -203,6 +203,20 @@ TEST_F(Plots, EveryLegendEntryShowsItsName) {
               20)
         << spec.series[k].label;
   }
+  // Every chart of the set: each legend row has text.
+  for (const auto& [stem, p] : plots) {
+    const RenderedPlot each = render_plot_with_legend(p, 900, 600);
+    const auto [ex0, ey0, ex1, ey1] = each.legend_box;
+    const int n = static_cast<int>(p.series.size());
+    ASSERT_GT(ey1 - ey0, 6 * n) << stem;
+    for (int k = 0; k < n; ++k) {
+      const int top = ey0 + (ey1 - ey0) * k / n, bottom = ey0 + (ey1 - ey0) * (k + 1) / n;
+      EXPECT_GT(dark_pixels(each.image, ex0 + 3, std::max(top, ey0 + 3), ex1 - 3,
+                            std::min(bottom, ey1 - 3)),
+                20)
+          << stem << ": " << p.series[static_cast<std::size_t>(k)].label;
+    }
+  }
   // With blank names the legend box holds no text.
   PlotSpec blank = spec;
   for (auto& s : blank.series) s.label = " ";
