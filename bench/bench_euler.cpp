@@ -1,7 +1,8 @@
 // Euler solver throughput (docs/performance-euler.md): a 10^6-cell grid (100^3, 2 mm cells)
 // with a gelatin cylinder filling 12 % of it, moving at 117 m/s onto the rigid wall at z = 0.
-// Reports cell-cycles per second (all grid cells, and cells of the active box), per core, and
-// bytes per cell; and the cost of save_state + restore_state.
+// Reports cell-cycles per second (all grid cells, and cells of the active bricks), per core, and
+// bytes per cell; the cost of save_state + restore_state; and, sparse against dense, a thin
+// gelatin pancake spreading on the wall (cost per cycle against the material cells).
 // Run: si_bench --benchmark_filter=Euler
 #include "euler/euler_solver.hpp"
 
@@ -12,7 +13,7 @@
 using namespace si::euler;
 
 namespace {
-std::unique_ptr<EulerSolver> make_case(int n) {
+std::unique_ptr<EulerSolver> make_case(int n, SolverOptions opt = {}) {
   si::GridSpec g;
   const double h = 0.002, L = n * h;
   g.cells = {n, n, n};
@@ -20,7 +21,8 @@ std::unique_ptr<EulerSolver> make_case(int n) {
   const MaterialModel gel = hugoniot_material("gelatin", 950, 440, 3.7);
   std::array<FaceBc, 6> bc{FaceBc::outflow, FaceBc::outflow, FaceBc::outflow,
                            FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
-  auto s = std::make_unique<EulerSolver>(g, std::vector<MaterialModel>{gel, void_material()}, bc);
+  auto s =
+      std::make_unique<EulerSolver>(g, std::vector<MaterialModel>{gel, void_material()}, bc, opt);
   const auto f = cylinder_fractions(g, 0.5 * L, 0.5 * L, 0.22 * L, 0.01 * L, 0.81 * L, 2);
   for (std::size_t c = 0; c < g.num_cells(); ++c)
     if (f[c] > 0) s->set_material(c, 0, f[c], 950, 0.0);
@@ -29,6 +31,37 @@ std::unique_ptr<EulerSolver> make_case(int n) {
   s->initialise();
   return s;
 }
+/// The Wilbeck pancake in miniature: a gelatin disc of `radius` cells and 4 cells thick on the
+/// wall at z = 0 of a 128 x 128 x 64 grid of 2 mm cells, spreading at 60 m/s (radially, the
+/// nodes' velocity proportional to the radius) and still moving down at 20 m/s.
+std::unique_ptr<EulerSolver> make_pancake(int radius, SolverOptions opt) {
+  si::GridSpec g;
+  const double h = 0.002;
+  g.cells = {128, 128, 64};
+  g.spacing = {h, h, h};
+  const double cx = 64 * h, cy = 64 * h, r = radius * h;
+  const MaterialModel gel = hugoniot_material("gelatin", 950, 440, 3.7);
+  std::array<FaceBc, 6> bc{FaceBc::outflow, FaceBc::outflow, FaceBc::outflow,
+                           FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
+  auto s =
+      std::make_unique<EulerSolver>(g, std::vector<MaterialModel>{gel, void_material()}, bc, opt);
+  const auto f = cylinder_fractions(g, cx, cy, r, 0.0, 4 * h, 2);
+  for (std::size_t c = 0; c < g.num_cells(); ++c)
+    if (f[c] > 0) s->set_material(c, 0, f[c], 950, 0.0);
+  s->fill_void();
+  s->initialise();
+  for (int k = 0; k <= g.cells[2]; ++k)
+    for (int j = 0; j <= g.cells[1]; ++j)
+      for (int i = 0; i <= g.cells[0]; ++i) {
+        const std::size_t nd = s->node_index(i, j, k);
+        if (!(s->node_mass()[nd] > 0)) continue;
+        const double x = i * h - cx, y = j * h - cy;
+        s->set_node_velocity(nd, 60 * x / r, 60 * y / r, -20);
+      }
+  s->initialise();
+  return s;
+}
+
 } // namespace
 
 static void BM_EulerCycle(benchmark::State& state) {
@@ -40,8 +73,7 @@ static void BM_EulerCycle(benchmark::State& state) {
   double active = 0;
   for (auto _ : state) {
     s->step();
-    const auto lo = s->box_lo(), hi = s->box_hi();
-    active += static_cast<double>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    active += static_cast<double>(s->active_cells());
   }
   const double cells = static_cast<double>(s->grid().num_cells());
   double gel = 0;
@@ -83,3 +115,50 @@ static void BM_EulerSaveRestore(benchmark::State& state) {
       2.0 * snap.fields.size() * sizeof(double) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EulerSaveRestore)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Sparse activity against the dense reference on the spreading pancake (Args: threads, sparse,
+// brick edge, disc radius in cells): the cost per cycle against the material cells. The dense
+// solver computes all 10^6 cells whatever the disc.
+static void BM_EulerSparsePancake(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  omp_set_num_threads(threads);
+  SolverOptions opt;
+  opt.sparse = state.range(1) != 0;
+  opt.brick_edge = static_cast<int>(state.range(2));
+  opt.parallel_min_cells = 1; // the thread count asked for, whatever the size
+  std::unique_ptr<EulerSolver> s = make_pancake(static_cast<int>(state.range(3)), opt);
+  for (int i = 0; i < 3; ++i) s->step();
+  double active = 0, material = 0;
+  for (auto _ : state) {
+    s->step();
+    state.PauseTiming();
+    active += static_cast<double>(s->active_cells());
+    for (std::size_t c = 0; c < s->grid().num_cells(); ++c) material += s->mass(0)[c] > 0 ? 1 : 0;
+    state.ResumeTiming();
+  }
+  const double cells = static_cast<double>(s->grid().num_cells());
+  const double n = static_cast<double>(state.iterations());
+  state.counters["material_cells"] = material / n;
+  state.counters["active_cells"] = active / n;
+  state.counters["grid_cell_cycles_per_s"] =
+      benchmark::Counter(cells * n, benchmark::Counter::kIsRate);
+  state.counters["material_cell_cycles_per_s_per_core"] =
+      benchmark::Counter(material / threads, benchmark::Counter::kIsRate);
+  state.counters["active_cell_cycles_per_s_per_core"] =
+      benchmark::Counter(active / threads, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EulerSparsePancake)
+    ->ArgNames({"threads", "sparse", "edge", "radius"})
+    ->Args({1, 0, 8, 30})
+    ->Args({1, 1, 8, 30})
+    ->Args({1, 1, 4, 30})
+    ->Args({1, 1, 2, 30})
+    ->Args({1, 1, 4, 10})
+    ->Args({1, 1, 4, 20})
+    ->Args({1, 1, 4, 45})
+    ->Args({1, 1, 4, 60})
+    ->Args({2, 1, 4, 30})
+    ->Args({2, 1, 4, 60})
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

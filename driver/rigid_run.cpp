@@ -88,7 +88,6 @@ public:
     peak_force = std::max(peak_force, force);
     const double q = 0.5 * rho0 * v0 * v0;
     const double et = energy_total();
-    const auto lo = s.box_lo(), hi = s.box_hi();
     const double t = s.time() - t_shift;
     const double pz = s.momentum()[2] * sf, wz = T.wall_impulse_N_s[2] * sf,
                  oz = T.outflow_momentum_N_s[2] * sf, dz = T.discarded_momentum_N_s[2] * sf;
@@ -116,8 +115,7 @@ public:
                          {"energy_error_rel", "1", (et - e0) / e0},
                          {mass_col.c_str(), "kg", s.total_mass(0) * sf},
                          {"mass_outflow", "kg", T.outflow_mass_kg[0] * sf},
-                         {"active_cells", "1",
-                          static_cast<double>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])},
+                         {"active_cells", "1", static_cast<double>(s.active_cells())},
                          {"momentum_z_gelatin", "N s", pz},
                          {"momentum_z_walls", "N s", wz},
                          {"momentum_z_outflow", "N s", oz},

@@ -1,40 +1,22 @@
 // Domain faces: the velocity constraint of walls and symmetry planes, the wall impulse, and the
-// outflow tallies of the remap. All walk a face through for_each_on_face.
+// outflow tallies of the remap. All walk the active part of a face through BrickSet::on_face.
 #include "euler/euler_solver.hpp"
 
 namespace si::euler {
-namespace {
-
-using Box = std::array<int, 3>;
-
-// The one loop over a domain face: face f (x-, x+, y-, ...) has ijk[d] = 0 or n[d] along its
-// normal d = f / 2, the tangential indices run over [lo, hi] for nodes or [lo, hi) for cells (the
-// cell faces on it). t2 outer, t1 inner, so every tally sums in one fixed order.
 template <class Fn>
-void for_each_on_face(int f, const Box& n, const Box& lo, const Box& hi, bool nodes, Fn&& fn) {
+void EulerSolver::for_each_face_node(int f, bool all, Fn&& fn) const {
+  // The one walk over a domain face's nodes: t2 outer, t1 inner (BrickSet::on_face), so every
+  // tally sums in one fixed order; nodes outside the active bricks are at rest and add nothing.
   const int d = f / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
-  const int a = (f % 2 == 0) ? 0 : n[d];
-  const int e = nodes ? 1 : 0;
-  for (int t2 = lo[d2]; t2 < hi[d2] + e; ++t2)
-    for (int t1 = lo[d1]; t1 < hi[d1] + e; ++t1) {
-      int ijk[3];
-      ijk[d] = a, ijk[d1] = t1, ijk[d2] = t2;
-      fn(ijk);
-    }
-}
-
-// Whether the active box reaches face f (else nothing moves on it).
-bool box_on_face(int f, const Box& n, const Box& lo, const Box& hi) {
-  const int d = f / 2;
-  return f % 2 == 0 ? lo[d] == 0 : hi[d] == n[d];
-}
-
-} // namespace
-
-template <class Fn>
-void EulerSolver::for_each_face_node(int f, const Box& lo, const Box& hi, Fn&& fn) const {
-  for_each_on_face(f, grid_.cells, lo, hi, true,
-                   [&](const int* ijk) { fn(node_index(ijk[0], ijk[1], ijk[2])); });
+  const int a = (f % 2 == 0) ? 0 : grid_.cells[d];
+  const auto at = [&](int t1, int t2) {
+    int ijk[3];
+    ijk[d] = a, ijk[d1] = t1, ijk[d2] = t2;
+    fn(node_index(ijk[0], ijk[1], ijk[2]));
+  };
+  if (!all) return act_.on_face(f, Along::node, at);
+  for (int t2 = 0; t2 <= grid_.cells[d2]; ++t2)
+    for (int t1 = 0; t1 <= grid_.cells[d1]; ++t1) at(t1, t2);
 }
 
 void EulerSolver::apply_velocity_bc(bool tally) {
@@ -45,7 +27,8 @@ void EulerSolver::apply_velocity_bc(bool tally) {
     if (bc_[f] != FaceBc::wall) continue;
     const auto un = st_.velocity(f / 2);
     double imp = 0, ke = 0;
-    for_each_face_node(f, {0, 0, 0}, grid_.cells, [&](std::size_t nd) {
+    // At set-up (no tally) every node of the face: velocities may have been set anywhere.
+    for_each_face_node(f, !tally, [&](std::size_t nd) {
       if (un[nd] == 0.0) return;
       imp += nmass[nd] * un[nd];
       ke += 0.5 * nmass[nd] * un[nd] * un[nd];
@@ -61,26 +44,24 @@ void EulerSolver::apply_velocity_bc(bool tally) {
 }
 
 void EulerSolver::stop_at_walls() {
-  // Walls and symmetry planes: zero normal velocity of unew on the faces the box reaches.
+  // Walls and symmetry planes: zero normal velocity of unew on the active part of the faces.
   for (int f = 0; f < 6; ++f) {
-    if (bc_[f] != FaceBc::wall || !box_on_face(f, grid_.cells, lo_, hi_)) continue;
+    if (bc_[f] != FaceBc::wall) continue;
     auto& un = unew_[f / 2];
-    for_each_face_node(f, lo_, hi_, [&](std::size_t nd) { un[nd] = 0.0; });
+    for_each_face_node(f, false, [&](std::size_t nd) { un[nd] = 0.0; });
   }
 }
 
 void EulerSolver::add_wall_impulse(double dt) {
   // The wall reaction is the constraint impulse: the momentum the fluid would have gained
-  // through the wall (zero where the box does not reach the wall).
+  // through the wall (zero where no active brick touches the wall).
   for (int f = 0; f < 6; ++f) {
     if (bc_[f] != FaceBc::wall) continue;
     const int d = f / 2;
     double imp = 0;
-    if (box_on_face(f, grid_.cells, lo_, hi_))
-      for_each_face_node(f, lo_, hi_,
-                         [&, u = st_.velocity(d), m = st_.node_mass()](std::size_t nd) {
-                           imp += dt * f_[d][nd] + m[nd] * u[nd];
-                         });
+    for_each_face_node(f, false, [&, u = st_.velocity(d), m = st_.node_mass()](std::size_t nd) {
+      imp += dt * f_[d][nd] + m[nd] * u[nd];
+    });
     totals_.wall_impulse_N_s[d] += imp;
     totals_.face_impulse_z_N_s[f] += imp;
   }
@@ -91,9 +72,12 @@ void EulerSolver::tally_outflow_materials(int d, const std::array<std::size_t, 3
   // sweep, face index i + fs[1] j + fs[2] k).
   for (int side = 0; side < 2; ++side) {
     const int f = 2 * d + side;
-    if (bc_[f] != FaceBc::outflow || !box_on_face(f, grid_.cells, lo_, hi_)) continue;
+    if (bc_[f] != FaceBc::outflow) continue;
     const double s = side == 0 ? -1.0 : 1.0; // outward sign
-    for_each_on_face(f, grid_.cells, lo_, hi_, false, [&](const int* ijk) {
+    const int d1 = (d + 1) % 3, d2 = (d + 2) % 3, a = side == 0 ? 0 : grid_.cells[d];
+    act_.on_face(f, Along::cell, [&](int t1, int t2) {
+      int ijk[3];
+      ijk[d] = a, ijk[d1] = t1, ijk[d2] = t2;
       const std::size_t fi = static_cast<std::size_t>(ijk[0]) + fs[1] * ijk[1] + fs[2] * ijk[2];
       for (int m = 0; m < nm_; ++m) {
         totals_.outflow_mass_kg[m] += s * fm_[m][fi];
@@ -109,12 +93,13 @@ void EulerSolver::tally_outflow_momentum(int d, const std::array<std::size_t, 3>
   const auto &gx = psi_[1], &gy = psi_[2], &gz = psi_[3], &gk = psi_[4];
   for (int side = 0; side < 2; ++side) {
     const int f = 2 * d + side;
-    if (bc_[f] != FaceBc::outflow || !box_on_face(f, grid_.cells, lo_, hi_)) continue;
+    if (bc_[f] != FaceBc::outflow) continue;
     const int p = side == 0 ? 0 : grid_.cells[d] + 1;
     const double s = side == 0 ? -1.0 : 1.0;
-    for_each_on_face(f, grid_.cells, lo_, hi_, true, [&](const int* ijk) {
-      int pijk[3] = {ijk[0], ijk[1], ijk[2]};
-      pijk[d] = p;
+    const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    act_.on_face(f, Along::node, [&](int t1, int t2) {
+      int pijk[3];
+      pijk[d] = p, pijk[d1] = t1, pijk[d2] = t2;
       const std::size_t pidx =
           static_cast<std::size_t>(pijk[0]) + ps[1] * pijk[1] + ps[2] * pijk[2];
       totals_.outflow_momentum_N_s[0] += s * gx[pidx];

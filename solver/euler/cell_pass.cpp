@@ -1,5 +1,5 @@
 // The cell pass: material pressures (EOS), artificial viscosity, hourglass corner forces and the
-// stable step of every cell in the active box, from the cell state and the nodal velocities.
+// stable step of every cell in the active bricks, from the cell state and the nodal velocities.
 #include "euler/euler_solver.hpp"
 
 #include <algorithm>
@@ -64,7 +64,7 @@ void EulerSolver::cell_pass() {
   const double h = h_;
   const double hgl2 = std::cbrt(v0_) * std::cbrt(v0_);
   const double q1 = opt_.q_quadratic, q2 = opt_.q_linear, qh = opt_.hourglass;
-  const int k0 = lo_[2], k1 = hi_[2];
+  const auto [k0, k1] = act_.planes(Along::cell);
   std::vector<double> dt_plane(static_cast<std::size_t>(std::max(k1 - k0, 0)),
                                std::numeric_limits<double>::infinity());
   std::vector<std::size_t> dt_cell(dt_plane.size(), 0);
@@ -75,8 +75,8 @@ void EulerSolver::cell_pass() {
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = k0; k < k1; ++k) {
     double hg_power = 0;
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
+    act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         double vsum = 0, msum = 0, pv = 0, c2max = 0;
         for (int m = 0; m < nm_; ++m) vsum += st_.volume(m)[c];
@@ -138,6 +138,7 @@ void EulerSolver::cell_pass() {
         // Hourglass resistance as corner forces (both force passes of the cycle reuse them).
         hourglass_forces(ux, uy, uz, 0.25 * qh * rho_c * cs * hgl2, hg, hg_power);
       }
+    });
     hg_plane[k - k0] = hg_power;
   }
   for (std::size_t kk = 0; kk < err_cell.size(); ++kk)

@@ -1,6 +1,7 @@
 #pragma once
 // The Euler solver's saved state listed for a checkpoint (core/archive.hpp): every member of
-// EulerSnapshot and its Totals, in a fixed order.
+// EulerSnapshot and its Totals, in a fixed order. The active bricks are not listed: restore_state
+// derives them from the masses.
 #include "core/archive.hpp"
 #include "euler/euler_solver.hpp"
 
@@ -35,8 +36,6 @@ void visit_fields(Ar& ar, S& s) {
   ar("euler.hg_power", s.hg_power);
   ar("euler.cycle", s.cycle);
   ar("euler.dt_cell", s.dt_cell);
-  ar("euler.lo", s.lo);
-  ar("euler.hi", s.hi);
   visit_fields(ar, s.totals);
   ar("euler.initialised", s.initialised);
   ar("euler.parallel", s.parallel);

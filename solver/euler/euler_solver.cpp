@@ -36,6 +36,10 @@ EulerSolver::EulerSolver(const GridSpec& grid, std::vector<MaterialModel> materi
   nf_ = {(nx + 1) * ny * nz, nx * (ny + 1) * nz, nx * ny * (nz + 1)};
   v0_ = grid_.spacing[0] * grid_.spacing[1] * grid_.spacing[2];
   h_ = std::min({grid_.spacing[0], grid_.spacing[1], grid_.spacing[2]});
+  if (opt_.brick_edge < 1 || opt_.brick_halo < 0 ||
+      (opt_.sparse && opt_.brick_edge * opt_.brick_halo < 2))
+    throw std::invalid_argument("EulerSolver: the brick halo must span at least 2 cells");
+  act_ = BrickSet(grid_.cells, opt_.brick_edge, opt_.brick_halo);
 
   st_ = EulerState(nm_, nc_, nn_, nf_);
   ph_.assign(nc_, 0.0);
@@ -132,7 +136,6 @@ void EulerSolver::save_state(EulerSnapshot& out) const {
   out.hg_power = hg_power_;
   out.cycle = cycle_;
   out.dt_cell = dt_cell_;
-  out.lo = lo_, out.hi = hi_;
   out.totals = totals_;
   out.initialised = initialised_, out.parallel = par_;
 }
@@ -146,9 +149,14 @@ void EulerSolver::restore_state(const EulerSnapshot& in) {
   hg_power_ = in.hg_power;
   cycle_ = in.cycle;
   dt_cell_ = in.dt_cell;
-  lo_ = in.lo, hi_ = in.hi;
   totals_ = in.totals;
-  initialised_ = in.initialised, par_ = in.parallel;
+  initialised_ = in.initialised;
+  // The active bricks follow from the masses; the node work arrays read past them start at
+  // zero, as in a fresh solver (a failed step may have left values anywhere).
+  update_active(true);
+  std::fill(dke_.begin(), dke_.end(), 0.0);
+  for (auto& u : unew_) std::fill(u.begin(), u.end(), 0.0);
+  par_ = in.parallel;
 }
 
 } // namespace si::euler

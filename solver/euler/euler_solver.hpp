@@ -2,12 +2,13 @@
 // Multi-material Euler solver on a fixed structured grid (docs/euler.md, docs/time-loop.md).
 // One cycle: cell_pass (EOS, viscosity, step) -> lagrange_step (forces, velocities, face volume
 // fluxes, volume/energy change) -> remap (three directionally split sweeps back to the fixed
-// grid) -> refresh (volume closure, mixed-cell relaxation, nodal mass, active box).
+// grid) -> refresh (volume closure, mixed-cell relaxation, nodal mass, active bricks).
 // The phases live in cell_pass.cpp, lagrange.cpp, remap.cpp, boundary.cpp (domain faces) and
 // refresh.cpp. State is structs of arrays, the evolving part in one block (EulerState), so
 // save_state / restore_state can redo a step; every kernel gathers (no scatter), so results do
 // not depend on the number of OpenMP threads.
 #include "core/grid.hpp"
+#include "euler/bricks.hpp"
 #include "euler/eos.hpp"
 #include "euler/euler_state.hpp"
 
@@ -35,8 +36,14 @@ struct SolverOptions {
   bool second_order = true;      ///< van Leer limited remap (false: donor cell)
   bool ke_to_internal = true;    ///< put the kinetic energy the momentum remap removes into heat
   double dt_min_fraction = 1e-3; ///< abort when dt < this x initial dt
-  int active_margin = 3;         ///< cells kept around the material's bounding box
-  /// Active boxes smaller than this run on one thread: each cycle has ~30 parallel regions and
+  /// Sparse activity (docs/euler.md): bricks of brick_edge^3 cells that hold mass, and those
+  /// within brick_halo bricks of them, are computed; the rest is void at rest and costs nothing.
+  /// The halo must span at least 2 cells (material moves at most one cell a cycle and the
+  /// stencils read one more). sparse = false computes every brick (the dense reference).
+  int brick_edge = 8;
+  int brick_halo = 1;
+  bool sparse = true;
+  /// Fewer active cells than this run on one thread: each cycle has ~30 parallel regions and
   /// on a shared machine a descheduled thread stalls every barrier (the 28k-cell 117 m/s case
   /// took 72 s on 2 contended threads, 7 s on 1).
   long long parallel_min_cells = 131072;
@@ -67,7 +74,8 @@ struct Totals {
 
 /// What EulerSolver::save_state captures: the state block (EulerState) and every scalar a step
 /// reads or advances (time, cycle counter, which sets the sweep order, step history and estimate,
-/// active box, totals). restore_state() of it makes the next steps bitwise those after the save.
+/// totals). The active bricks are not in it: they follow from the masses in the block, and
+/// restore_state() derives them. restore_state() makes the next steps bitwise those after the save.
 /// Not in it: the set-up (grid, materials, options, boundary kinds), which a restore keeps, and
 /// the per-phase work arrays, which every phase writes before it reads them. A coupled driver
 /// must save the coupling's own state (pending increments, impulses) beside it.
@@ -76,7 +84,6 @@ struct EulerSnapshot {
   double time = 0, dt_next = 0, dt_last = 0, dt_initial = 0, hg_power = 0;
   long long cycle = 0;
   std::size_t dt_cell = 0;
-  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
   Totals totals;
   bool initialised = false, parallel = true;
 };
@@ -95,7 +102,7 @@ public:
   void set_node_velocity(std::size_t node, double ux, double uy, double uz);
   /// Velocity of every node that carries mass.
   void set_velocity_where_mass(double ux, double uy, double uz);
-  /// Must be called after set-up: nodal masses, active box, pressures.
+  /// Must be called after set-up: nodal masses, active bricks, pressures.
   void initialise();
 
   // ---- time loop ----------------------------------------------------------------------------
@@ -157,9 +164,9 @@ public:
   double internal_energy() const;
   std::array<double, 3> momentum() const;
   const Totals& totals() const { return totals_; }
-  /// Active cell box [lo, hi) (cells with material plus the margin).
-  std::array<int, 3> box_lo() const { return lo_; }
-  std::array<int, 3> box_hi() const { return hi_; }
+  /// The active bricks (those with mass plus the halo) and their number of cells.
+  const BrickSet& active() const { return act_; }
+  long long active_cells() const { return act_.active_cells(); }
   /// Bytes held by the state and work arrays.
   std::size_t memory_bytes() const;
 
@@ -168,15 +175,16 @@ public:
 
 private:
   void compute_nodal_mass();
-  void update_box();
-  void update_box_within();
-  void scan_box(std::array<int, 3> from, std::array<int, 3> to);
+  /// Active bricks from the masses: of every brick (`whole_grid`) or of the active ones (after
+  /// a cycle: material moves less than a cell, so it stays inside the halo).
+  void update_active(bool whole_grid);
+  /// Zeroes the node work arrays read across a brick's edge (unew_, dke_) on brick b's nodes.
+  void clear_node_work(std::size_t b);
   void update_parallel();
   // boundary.cpp: the domain faces
-  /// fn(node) for the nodes of domain face f with tangential indices in [lo, hi].
+  /// fn(node) for the nodes of domain face f in active bricks (all of them with `all`).
   template <class Fn>
-  void for_each_face_node(int f, const std::array<int, 3>& lo, const std::array<int, 3>& hi,
-                          Fn&& fn) const;
+  void for_each_face_node(int f, bool all, Fn&& fn) const;
   void apply_velocity_bc(bool tally);
   void stop_at_walls();
   void add_wall_impulse(double dt);
@@ -211,7 +219,8 @@ private:
   double v0_ = 0, h_ = 0;
 
   EulerState st_; ///< fields, cell-pass results, nodal velocities and masses, face fluxes
-  // Work arrays: each phase writes them (over the box) before it reads them.
+  // Work arrays: each phase writes them (over the active bricks) before it reads them; unew_
+  // and dke_ are also read one node past an active brick, so they are zero outside them.
   std::vector<double> ph_;                            ///< half-step pressure
   std::array<std::vector<double>, 3> unew_, f_, fhg_; ///< fhg_: nodal hourglass force
   std::vector<double> dke_;
@@ -220,7 +229,8 @@ private:
   std::array<std::vector<double>, 5> psi_;        ///< node-CV faces: mass, 3 momentum, KE fluxes
   std::vector<double> plane_sum_; ///< per-k partial sums, plane_sums() (deterministic)
 
-  std::array<int, 3> lo_{0, 0, 0}, hi_{0, 0, 0};
+  BrickSet act_;
+  std::vector<unsigned char> occupied_, was_active_; ///< per brick, update_active()'s scratch
   double time_ = 0, dt_next_ = 0, dt_last_ = 0, dt_initial_ = 0;
   long long cycle_ = 0;
   Totals totals_;

@@ -12,14 +12,17 @@ void EulerSolver::nodal_forces(std::span<const double> pcell, bool gather_hourgl
   // fhg_, the second reuses the nodal sums (one 192 B/cell stream fewer).
   const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
   const double area[3] = {dy * dz, dx * dz, dx * dy};
+  const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+  const auto [k0, k1] = act_.planes(Along::node);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k) {
-    // The node's cells in the box: b in [b0, b1] per direction (no tests in the inner loops).
-    const int z0 = k - 1 < lo_[2] ? 1 : 0, z1 = k >= hi_[2] ? 0 : 1;
-    for (int j = lo_[1]; j <= hi_[1]; ++j) {
-      const int y0 = j - 1 < lo_[1] ? 1 : 0, y1 = j >= hi_[1] ? 0 : 1;
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
-        const int x0 = i - 1 < lo_[0] ? 1 : 0, x1 = i >= hi_[0] ? 0 : 1;
+  for (int k = k0; k < k1; ++k) {
+    // The node's cells in the grid: b in [b0, b1] per direction (no tests in the inner loops).
+    // Cells of inactive bricks are void (density 0) and add nothing.
+    const int z0 = k - 1 < 0 ? 1 : 0, z1 = k >= nz ? 0 : 1;
+    act_.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
+      const int y0 = j - 1 < 0 ? 1 : 0, y1 = j >= ny ? 0 : 1;
+      for (int i = i0; i < i1; ++i) {
+        const int x0 = i - 1 < 0 ? 1 : 0, x1 = i >= nx ? 0 : 1;
         double fx = 0, fy = 0, fz = 0, hx = 0, hy = 0, hz = 0;
         for (int bz = z0; bz <= z1; ++bz)
           for (int by = y0; by <= y1; ++by)
@@ -41,21 +44,23 @@ void EulerSolver::nodal_forces(std::span<const double> pcell, bool gather_hourgl
         if (gather_hourglass) fhg_[0][nd] = hx, fhg_[1][nd] = hy, fhg_[2][nd] = hz;
         f_[0][nd] = fx + fhg_[0][nd], f_[1][nd] = fy + fhg_[1][nd], f_[2][nd] = fz + fhg_[2][nd];
       }
-    }
+    });
   }
 }
 
 void EulerSolver::kick(double dt) {
   // unew = u + dt F / M (massless nodes stay at rest).
+  const auto [k0, k1] = act_.planes(Along::node);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+  for (int k = k0; k < k1; ++k)
+    act_.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t nd = node_index(i, j, k);
         const double m = st_.node_mass()[nd];
         for (int d = 0; d < 3; ++d)
           unew_[d][nd] = m > tiny_mass_ ? st_.velocity(d)[nd] + dt * f_[d][nd] / m : 0.0;
       }
+    });
   stop_at_walls();
 }
 
@@ -64,11 +69,13 @@ void EulerSolver::face_fluxes(bool average, double dt) {
   const int nx = grid_.cells[0], ny = grid_.cells[1];
   const double dx = grid_.spacing[0], dy = grid_.spacing[1], dz = grid_.spacing[2];
   const double area[3] = {dy * dz, dx * dz, dx * dy};
-  // One pass over the planes for the three directions (one parallel region, not three).
+  // One pass over the planes for the three directions (one parallel region, not three). Faces
+  // are walked closed (Along::face): both faces of every active cell, those on the edge of the
+  // active set included.
+  const auto [k0, k1] = act_.planes(Along::face);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
+  for (int k = k0; k < k1; ++k)
     for (int d = 0; d < 3; ++d) {
-      if (d != 2 && k == hi_[2]) continue;
       const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
       const std::size_t fd0 = static_cast<std::size_t>(nx + (d == 0)),
                         fd1 = static_cast<std::size_t>(ny + (d == 1));
@@ -76,8 +83,10 @@ void EulerSolver::face_fluxes(bool average, double dt) {
       const auto u = st_.velocity(d);
       const auto& un = unew_[d];
       const auto dv = st_.face_flux(d);
-      for (int j = lo_[1]; j < hi_[1] + (d == 1); ++j)
-        for (int i = lo_[0]; i < hi_[0] + (d == 0); ++i) {
+      const Along ax = d == 0 ? Along::face : Along::cell, ay = d == 1 ? Along::face : Along::cell;
+      if (d != 2 && k >= grid_.cells[2]) continue;
+      const auto row = [&](int j, int i0, int i1) {
+        for (int i = i0; i < i1; ++i) {
           const int ijk[3] = {i, j, k};
           double s = 0;
           for (int b2 = 0; b2 < 2; ++b2)
@@ -89,6 +98,8 @@ void EulerSolver::face_fluxes(bool average, double dt) {
             }
           dv[static_cast<std::size_t>(i) + fd0 * (static_cast<std::size_t>(j) + fd1 * k)] = w * s;
         }
+      };
+      act_.rows(k, d == 2 ? Along::face : Along::cell, ay, ax, row);
     }
 }
 
@@ -96,10 +107,11 @@ void EulerSolver::half_step_pressure() {
   // Predictor: the cell pressure after half a step of compression (void-first closure; cells
   // with several materials keep p^n).
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
+  const auto [k0, k1] = act_.planes(Along::cell);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k < hi_[2]; ++k)
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
+  for (int k = k0; k < k1; ++k)
+    act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         ph_[c] = st_.pressure()[c];
         if (st_.density()[c] == 0.0) continue;
@@ -125,6 +137,7 @@ void EulerSolver::half_step_pressure() {
         const double pm = eos_evaluate(mat_[last], mm / vm, e).p;
         ph_[c] = pm * vm / (vm + vv);
       }
+    });
 }
 
 double EulerSolver::volume_change(int i, int j, int k, std::size_t c) const {
@@ -181,13 +194,13 @@ void EulerSolver::lagrange_step(double dt) {
   add_wall_impulse(dt);
   // 4. Cell volume and energy change; the void takes the volume change first (see docs).
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
-  const int k0 = lo_[2], k1 = hi_[2];
+  const auto [k0, k1] = act_.planes(Along::cell);
   double* work_plane = plane_sums(); // viscous work, hourglass power
 #pragma omp parallel for schedule(static) if (par_)
   for (int k = k0; k < k1; ++k) {
     double visc = 0, hgw = 0;
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
+    act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         if (st_.density()[c] != 0.0) {
           // Hourglass work with the mean velocity (u + unew) / 2.
@@ -232,19 +245,22 @@ void EulerSolver::lagrange_step(double dt) {
         }
         share_volume_change(c, rest, work);
       }
+    });
     work_plane[2 * (k - k0)] = visc, work_plane[2 * (k - k0) + 1] = hgw;
   }
   double work[2] = {0, 0};
   add_plane_sums(k1 - k0, 2, work);
   totals_.viscous_work_J += work[0];
   totals_.hourglass_work_J += dt * work[1];
+  const auto [n0, n1] = act_.planes(Along::node);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+  for (int k = n0; k < n1; ++k)
+    act_.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t nd = node_index(i, j, k);
         for (int d = 0; d < 3; ++d) st_.velocity(d)[nd] = unew_[d][nd];
       }
+    });
 }
 
 } // namespace si::euler

@@ -1,5 +1,5 @@
 // The refresh after the remap: round-off debris, volume closure, mixed-cell relaxation, nodal
-// masses and the active box (and whether it runs threaded).
+// masses and the active bricks (and whether the cycle runs threaded).
 #include "euler/euler_solver.hpp"
 #include "euler/kernels.hpp"
 
@@ -32,40 +32,61 @@ void EulerSolver::compute_nodal_mass() {
       }
 }
 
-void EulerSolver::update_box() {
-  scan_box({0, 0, 0}, grid_.cells);
-}
-
-// Material moves less than a cell per cycle, so the new box lies inside the old one.
-void EulerSolver::update_box_within() {
-  scan_box(lo_, hi_);
-}
-
-// Active box = cells with mass inside [from, to), plus the margin.
-void EulerSolver::scan_box(std::array<int, 3> from, std::array<int, 3> to) {
-  int lo[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]}, hi[3] = {-1, -1, -1};
-  // Min/max reductions are exact, so the parallel result equals the serial one.
-#pragma omp parallel for schedule(static) if (par_) reduction(min : lo[:3]) reduction(max : hi[:3])
-  for (int k = from[2]; k < to[2]; ++k)
-    for (int j = from[1]; j < to[1]; ++j)
-      for (int i = from[0]; i < to[0]; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        bool any = false;
-        for (int m : massive_) any = any || st_.mass(m)[c] > 0.0;
-        if (!any) continue;
-        lo[0] = std::min(lo[0], i), lo[1] = std::min(lo[1], j), lo[2] = std::min(lo[2], k);
-        hi[0] = std::max(hi[0], i), hi[1] = std::max(hi[1], j), hi[2] = std::max(hi[2], k);
-      }
-  if (hi[0] < 0) {
-    lo_ = hi_ = {0, 0, 0};
-    return;
+void EulerSolver::update_active(bool whole_grid) {
+  // A brick holds material when one of its cells has mass (debris is gone by now: masses are
+  // exactly 0 or above the debris threshold). After a cycle only active bricks can: material
+  // moves less than a cell a cycle and the halo spans at least 2 cells.
+  occupied_.assign(act_.num_bricks(), 0);
+  std::vector<std::size_t> all;
+  if (whole_grid) {
+    all.resize(act_.num_bricks());
+    for (std::size_t b = 0; b < all.size(); ++b) all[b] = b;
   }
-  const int mg = std::max(2, opt_.active_margin);
-  for (int d = 0; d < 3; ++d) {
-    lo_[d] = std::max(0, lo[d] - mg);
-    hi_[d] = std::min(grid_.cells[d], hi[d] + 1 + mg);
+  const std::span<const std::size_t> scan =
+      whole_grid ? std::span<const std::size_t>(all) : act_.active_list();
+  const auto nb = act_.bricks();
+  // One flag per brick, each written by one iteration: the same for any thread count.
+#pragma omp parallel for schedule(static) if (par_)
+  for (std::size_t q = 0; q < scan.size(); ++q) {
+    const std::size_t b = scan[q];
+    const int bx = static_cast<int>(b % nb[0]), by = static_cast<int>((b / nb[0]) % nb[1]),
+              bz = static_cast<int>(b / (static_cast<std::size_t>(nb[0]) * nb[1]));
+    const auto [i0, i1] = act_.cells_of(0, bx);
+    const auto [j0, j1] = act_.cells_of(1, by);
+    const auto [k0, k1] = act_.cells_of(2, bz);
+    bool any = false;
+    for (int k = k0; k < k1 && !any; ++k)
+      for (int j = j0; j < j1 && !any; ++j)
+        for (int i = i0; i < i1 && !any; ++i) {
+          const std::size_t c = grid_.index(i, j, k);
+          for (int m : massive_) any = any || st_.mass(m)[c] > 0.0;
+        }
+    occupied_[b] = any ? 1 : 0;
   }
+  was_active_.assign(act_.mask().begin(), act_.mask().end());
+  if (opt_.sparse)
+    act_.set_occupied(occupied_);
+  else
+    act_.set_all();
+  // Bricks that left the set: their node work arrays go back to zero (a neighbour reads them).
+  for (std::size_t b = 0; b < was_active_.size(); ++b)
+    if (was_active_[b] && !act_.active(b)) clear_node_work(b);
   update_parallel();
+}
+
+void EulerSolver::clear_node_work(std::size_t b) {
+  const auto nb = act_.bricks();
+  const int bx = static_cast<int>(b % nb[0]), by = static_cast<int>((b / nb[0]) % nb[1]),
+            bz = static_cast<int>(b / (static_cast<std::size_t>(nb[0]) * nb[1]));
+  const auto [i0, i1] = act_.nodes_of(0, bx);
+  const auto [j0, j1] = act_.nodes_of(1, by);
+  const auto [k0, k1] = act_.nodes_of(2, bz);
+  for (int k = k0; k < k1; ++k)
+    for (int j = j0; j < j1; ++j)
+      for (int i = i0; i < i1; ++i) {
+        const std::size_t nd = node_index(i, j, k);
+        dke_[nd] = unew_[0][nd] = unew_[1][nd] = unew_[2][nd] = 0.0;
+      }
 }
 
 void EulerSolver::relax_mixed_cells() {
@@ -74,10 +95,11 @@ void EulerSolver::relax_mixed_cells() {
   // or the void is gone. Without this, a compressed pocket at a free surface would push for ever.
   if (mat_[filler_].kind != MaterialKind::empty) return;
   const int fl = filler_;
+  const auto [k0, k1] = act_.planes(Along::cell);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k < hi_[2]; ++k)
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
+  for (int k = k0; k < k1; ++k)
+    act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         double vv = st_.volume(fl)[c];
         if (!(vv > kPure * v0_)) continue;
@@ -106,6 +128,7 @@ void EulerSolver::relax_mixed_cells() {
         }
         st_.volume(fl)[c] = std::max(vv, 0.0);
       }
+    });
 }
 
 void EulerSolver::refresh() {
@@ -116,14 +139,15 @@ void EulerSolver::refresh() {
   //    sign-flipped mass would get an arbitrary density; it is removed and its mass, energy and
   //    momentum are booked (Totals::debris_*, discarded_momentum_N_s) so the balances close.
   // 2. Volumes close to the cell volume (round-off of the sweeps, clipped negative void).
-  const int k0 = lo_[2], nb = nm_ + 4; // per plane: mass per material, 3 momentum, energy
+  const auto [k0, k1] = act_.planes(Along::cell);
+  const int nb = nm_ + 4; // per plane: mass per material, 3 momentum, energy
   double* debris_plane = plane_sums();
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = k0; k < hi_[2]; ++k) {
+  for (int k = k0; k < k1; ++k) {
     double* sum = debris_plane + static_cast<std::size_t>(k - k0) * nb;
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
+    act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         for (int m : massive_) {
           const double mm = st_.mass(m)[c];
@@ -151,19 +175,21 @@ void EulerSolver::refresh() {
           for (int m = 0; m < nm_; ++m) st_.volume(m)[c] *= s;
         }
       }
+    });
   }
   std::vector<double> debris(nb, 0.0);
-  add_plane_sums(hi_[2] - k0, nb, debris.data());
+  add_plane_sums(k1 - k0, nb, debris.data());
   for (int m = 0; m < nm_; ++m) totals_.debris_mass_kg[m] += debris[m];
   for (int d = 0; d < 3; ++d) totals_.discarded_momentum_N_s[d] += debris[nm_ + d];
   totals_.debris_energy_J += debris[nm_ + 3];
   relax_mixed_cells();
-  // Nodal masses from the cells (removes the sweeps' round-off), then the new active box.
+  // Nodal masses from the cells (removes the sweeps' round-off), then the new active bricks.
   const int nx = grid_.cells[0], ny = grid_.cells[1], nz = grid_.cells[2];
+  const auto [n0, n1] = act_.planes(Along::node);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+  for (int k = n0; k < n1; ++k)
+    act_.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         double s = 0;
         for (int ck = std::max(k - 1, 0); ck <= std::min(k, nz - 1); ++ck)
           for (int cj = std::max(j - 1, 0); cj <= std::min(j, ny - 1); ++cj)
@@ -175,15 +201,15 @@ void EulerSolver::refresh() {
         nmass[nd] = 0.125 * s;
         if (!(nmass[nd] > tiny_mass_)) ux[nd] = uy[nd] = uz[nd] = 0.0;
       }
-  update_box_within();
+    });
+  update_active(false);
 }
 
 void EulerSolver::update_parallel() {
-  // Threads only pay off on boxes of some size (a barrier costs microseconds; results are the
-  // same either way because every kernel is a gather).
-  const long long cells =
-      static_cast<long long>(hi_[0] - lo_[0]) * (hi_[1] - lo_[1]) * (hi_[2] - lo_[2]);
-  par_ = cells >= std::max(opt_.parallel_min_cells, 1LL) && (hi_[2] - lo_[2]) >= 2;
+  // Threads only pay off on some work (a barrier costs microseconds; results are the same either
+  // way because every kernel is a gather): the cells of the active bricks, over 2 planes or more.
+  const auto [k0, k1] = act_.planes(Along::cell);
+  par_ = act_.active_cells() >= std::max(opt_.parallel_min_cells, 1LL) && (k1 - k0) >= 2;
 }
 
 } // namespace si::euler

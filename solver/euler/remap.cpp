@@ -14,7 +14,7 @@ using detail::kPure;
 using detail::van_leer;
 constexpr int kMaxMat = 16;
 
-// One directional sweep along d: the solver's arrays it reads and writes, the active box and the
+// One directional sweep along d: the solver's arrays it reads and writes, the active bricks and the
 // strides of the cells (cs), of the faces normal to d (fs), of the node-CV faces (ps) and of the
 // nodes (ns).
 struct Sweep {
@@ -25,8 +25,9 @@ struct Sweep {
   std::vector<double>& fmass;                    // total mass flux
   std::array<std::vector<double>, 5>& psi;       // node-CV faces: mass, 3 momentum, KE fluxes
   std::vector<double>& dke;                      // remap kinetic energy loss per node
+  const BrickSet& act;
   int d = 0, d1 = 0, d2 = 0;
-  std::array<int, 3> n{0, 0, 0}, lo{0, 0, 0}, hi{0, 0, 0};
+  std::array<int, 3> n{0, 0, 0};
   std::array<FaceBc, 6> bc{};
   std::array<std::size_t, 3> cs{0, 0, 0}, fs{0, 0, 0}, ps{0, 0, 0}, ns{0, 0, 0};
   std::span<const double> dv{}; // Lagrangian face volume fluxes normal to d
@@ -212,10 +213,14 @@ void material_fluxes(const Sweep& sw) {
   const int d = sw.d, nm = sw.nm;
   const auto& n = sw.n;
   const auto dv = sw.dv;
+  // Both faces of every active cell (closed walk): update_cells reads them all.
+  const Along az = d == 2 ? Along::face : Along::cell, ay = d == 1 ? Along::face : Along::cell,
+              ax = d == 0 ? Along::face : Along::cell;
+  const auto [k0, k1] = sw.act.planes(az);
 #pragma omp parallel for schedule(static) if (sw.par)
-  for (int k = sw.lo[2]; k < sw.hi[2] + (d == 2); ++k)
-    for (int j = sw.lo[1]; j < sw.hi[1] + (d == 1); ++j)
-      for (int i = sw.lo[0]; i < sw.hi[0] + (d == 0); ++i) {
+  for (int k = k0; k < k1; ++k)
+    sw.act.rows(k, az, ay, ax, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const int ijk[3] = {i, j, k};
         const std::size_t f = sw.fidx(ijk);
         for (int m = 0; m < nm; ++m) sw.fv[m][f] = sw.fm[m][f] = sw.fe[m][f] = 0.0;
@@ -228,16 +233,18 @@ void material_fluxes(const Sweep& sw) {
         else
           interior_face_flux(sw, ijk, f, dvol);
       }
+    });
 }
 
 // 3. Cell update.
 void update_cells(const Sweep& sw) {
   EulerState& st = sw.st;
   const int d = sw.d, nm = sw.nm;
+  const auto [k0, k1] = sw.act.planes(Along::cell);
 #pragma omp parallel for schedule(static) if (sw.par)
-  for (int k = sw.lo[2]; k < sw.hi[2]; ++k)
-    for (int j = sw.lo[1]; j < sw.hi[1]; ++j)
-      for (int i = sw.lo[0]; i < sw.hi[0]; ++i) {
+  for (int k = k0; k < k1; ++k)
+    sw.act.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const int ijk[3] = {i, j, k};
         const std::size_t c = sw.cidx(ijk), fl = sw.fidx(ijk), fh = fl + sw.fs[d];
         for (int m = 0; m < nm; ++m) {
@@ -247,6 +254,7 @@ void update_cells(const Sweep& sw) {
           st.energy(m)[c] += sw.fe[m][fl] - sw.fe[m][fh];
         }
       }
+    });
 }
 
 // 4. Node-centred mass and momentum fluxes. The node's control volume spans from the centre of
@@ -266,10 +274,14 @@ void node_fluxes(const Sweep& sw) {
   auto& gy = sw.psi[2];
   auto& gz = sw.psi[3];
   auto& gk = sw.psi[4];
+  // Node-CV faces along d walked closed (update_nodes reads both of each active node's).
+  const Along az = d == 2 ? Along::psi : Along::node, ay = d == 1 ? Along::psi : Along::node,
+              ax = d == 0 ? Along::psi : Along::node;
+  const auto [k0, k1] = sw.act.planes(az);
 #pragma omp parallel for schedule(static) if (sw.par)
-  for (int k = sw.lo[2]; k <= sw.hi[2] + (d == 2); ++k)
-    for (int j = sw.lo[1]; j <= sw.hi[1] + (d == 1); ++j)
-      for (int i = sw.lo[0]; i <= sw.hi[0] + (d == 0); ++i) {
+  for (int k = k0; k < k1; ++k)
+    sw.act.rows(k, az, ay, ax, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const int pijk[3] = {i, j, k};
         const std::size_t pidx = static_cast<std::size_t>(i) + sw.ps[1] * j + sw.ps[2] * k;
         const int p = pijk[d];
@@ -277,15 +289,17 @@ void node_fluxes(const Sweep& sw) {
         double s = 0;
         const bool low_b = p == 0, high_b = p == n[d] + 1;
         const int col = low_b ? 0 : (high_b ? n[d] - 1 : p - 1);
-        if (col >= sw.lo[d] && col < sw.hi[d]) {
+        {
           for (int b2 = -1; b2 <= 0; ++b2) {
             const int c2 = pijk[d2] + b2;
-            if (c2 < sw.lo[d2] || c2 >= sw.hi[d2]) continue;
+            if (c2 < 0 || c2 >= n[d2]) continue;
             for (int b1 = -1; b1 <= 0; ++b1) {
               const int c1 = pijk[d1] + b1;
-              if (c1 < sw.lo[d1] || c1 >= sw.hi[d1]) continue;
+              if (c1 < 0 || c1 >= n[d1]) continue;
               int fijk[3];
-              fijk[d1] = c1, fijk[d2] = c2;
+              fijk[d1] = c1, fijk[d2] = c2, fijk[d] = col;
+              // Only active cells had their faces written in this sweep (the rest is void).
+              if (!sw.act.cell_active(fijk[0], fijk[1], fijk[2])) continue;
               if (low_b) {
                 fijk[d] = 0;
                 s += 0.25 * sw.fmass[sw.fidx(fijk)];
@@ -314,7 +328,7 @@ void node_fluxes(const Sweep& sw) {
         if (second && !low_b && !high_b) {
           const int dn = s > 0 ? p : p - 1;
           const int uu = s > 0 ? p - 2 : p + 1;
-          if (uu >= sw.lo[d] && uu <= sw.hi[d] && dn >= sw.lo[d] && dn <= sw.hi[d]) {
+          if (uu >= 0 && uu <= n[d]) {
             const std::size_t ndn = nup + (dn > up ? sw.ns[d] : -sw.ns[d]);
             const std::size_t nuu = nup + (uu > up ? sw.ns[d] : -sw.ns[d]);
             const double mu = nmass[nup];
@@ -332,6 +346,7 @@ void node_fluxes(const Sweep& sw) {
         gz[pidx] = s * uf[2];
         gk[pidx] = 0.5 * s * (uf[0] * uf[0] + uf[1] * uf[1] + uf[2] * uf[2]);
       }
+    });
 }
 
 // 6. Node update: new mass and momentum, u = P / M.
@@ -342,10 +357,11 @@ void update_nodes(const Sweep& sw) {
   const std::array<std::span<double>, 3> u{st.velocity(0), st.velocity(1), st.velocity(2)};
   const auto nmass = st.node_mass();
   const auto &psi = sw.psi[0], &gx = sw.psi[1], &gy = sw.psi[2], &gz = sw.psi[3], &gk = sw.psi[4];
+  const auto [k0, k1] = sw.act.planes(Along::node);
 #pragma omp parallel for schedule(static) if (sw.par)
-  for (int k = sw.lo[2]; k <= sw.hi[2]; ++k)
-    for (int j = sw.lo[1]; j <= sw.hi[1]; ++j)
-      for (int i = sw.lo[0]; i <= sw.hi[0]; ++i) {
+  for (int k = k0; k < k1; ++k)
+    sw.act.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t nd = sw.node(i, j, k);
         const std::size_t pl = static_cast<std::size_t>(i) + sw.ps[1] * j + sw.ps[2] * k;
         const std::size_t pr = pl + sw.ps[d];
@@ -366,16 +382,19 @@ void update_nodes(const Sweep& sw) {
         nmass[nd] = m1;
         sw.dke[nd] += ke0 - 0.5 * std::max(m1, 0.0) * (vx * vx + vy * vy + vz * vz);
       }
+    });
 }
 
 } // namespace
 
 void EulerSolver::remap(double /*dt*/) {
-  // Nodes of the box start the sweeps with no remap energy; masses are those of the cells.
+  // Active nodes start the sweeps with no remap energy; masses are those of the cells.
+  const auto [n0, n1] = act_.planes(Along::node);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k <= hi_[2]; ++k)
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) dke_[node_index(i, j, k)] = 0.0;
+  for (int k = n0; k < n1; ++k)
+    act_.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) dke_[node_index(i, j, k)] = 0.0;
+    });
   // Alternate the sweep order each cycle so the splitting error does not favour one axis.
   if (cycle_ % 2 == 0) {
     sweep(0), sweep(1), sweep(2);
@@ -387,8 +406,8 @@ void EulerSolver::remap(double /*dt*/) {
 }
 
 void EulerSolver::sweep(int d) {
-  Sweep sw{*this, st_, mat_, fv_, fm_, fe_, fmass_, psi_, dke_};
-  sw.n = grid_.cells, sw.lo = lo_, sw.hi = hi_, sw.bc = bc_;
+  Sweep sw{*this, st_, mat_, fv_, fm_, fe_, fmass_, psi_, dke_, act_};
+  sw.n = grid_.cells, sw.bc = bc_;
   sw.nm = nm_, sw.filler = filler_, sw.tiny = tiny_mass_;
   sw.second = opt_.second_order, sw.par = par_;
   sw.set_axis(d);
@@ -403,28 +422,30 @@ void EulerSolver::sweep(int d) {
 void EulerSolver::deposit_remap_ke() {
   // The momentum remap loses kinetic energy (it averages velocities); optionally it becomes
   // heat in the cells around each node, shared by each cell's share of the nodal mass.
-  const int k0 = lo_[2];
+  const auto [k0, k1] = act_.planes(Along::node);
   double* ke_plane = plane_sums(); // remap KE loss: all nodes, massless nodes
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = k0; k <= hi_[2]; ++k) {
+  for (int k = k0; k < k1; ++k) {
     double total = 0, lost = 0;
-    for (int j = lo_[1]; j <= hi_[1]; ++j)
-      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+    act_.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t nd = node_index(i, j, k);
         total += dke_[nd];
         if (!(st_.node_mass()[nd] > tiny_mass_)) lost += dke_[nd];
       }
+    });
     ke_plane[2 * (k - k0)] = total, ke_plane[2 * (k - k0) + 1] = lost;
   }
   double ke[2] = {0, 0};
-  add_plane_sums(hi_[2] + 1 - k0, 2, ke);
+  add_plane_sums(k1 - k0, 2, ke);
   totals_.remap_ke_J += ke[0];
   if (!opt_.ke_to_internal) return;
   totals_.remap_ke_lost_J += ke[1];
+  const auto [c0, c1] = act_.planes(Along::cell);
 #pragma omp parallel for schedule(static) if (par_)
-  for (int k = lo_[2]; k < hi_[2]; ++k)
-    for (int j = lo_[1]; j < hi_[1]; ++j)
-      for (int i = lo_[0]; i < hi_[0]; ++i) {
+  for (int k = c0; k < c1; ++k)
+    act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         double mc = 0;
         for (int m : massive_) mc += st_.mass(m)[c];
@@ -436,6 +457,7 @@ void EulerSolver::deposit_remap_ke() {
         }
         for (int m : massive_) st_.energy(m)[c] += e * st_.mass(m)[c] / mc;
       }
+    });
 }
 
 } // namespace si::euler

@@ -51,7 +51,7 @@ void EulerSolver::set_velocity_where_mass(double ux, double uy, double uz) {
 void EulerSolver::initialise() {
   const auto ux = st_.velocity(0), uy = st_.velocity(1), uz = st_.velocity(2);
   compute_nodal_mass();
-  update_box();
+  update_active(true);
   const std::array<double, 3> before = momentum();
   for (std::size_t n = 0; n < nn_; ++n)
     if (!(st_.node_mass()[n] > tiny_mass_)) ux[n] = uy[n] = uz[n] = 0.0;

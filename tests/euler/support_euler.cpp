@@ -104,13 +104,18 @@ EulerSolver make_shock_tube(int n, Primitive left, Primitive right, double x0, d
   return s;
 }
 
-EulerSolver random_sphere_box(unsigned seed, SolverOptions opt) {
+EulerSolver gelatin_box(std::array<int, 3> cells, SolverOptions opt) {
   si::GridSpec g;
-  g.cells = {16, 16, 18};
+  g.cells = cells;
   g.spacing = {0.004, 0.004, 0.004};
   std::array<FaceBc, 6> bc{FaceBc::wall,    FaceBc::outflow, FaceBc::wall,
                            FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
-  EulerSolver s(g, {hugoniot_material("gelatin", 950, 1483, 2.0), void_material()}, bc, opt);
+  return EulerSolver(g, {hugoniot_material("gelatin", 950, 1483, 2.0), void_material()}, bc, opt);
+}
+
+EulerSolver random_sphere_box(unsigned seed, SolverOptions opt) {
+  EulerSolver s = gelatin_box({16, 16, 18}, opt);
+  const si::GridSpec& g = s.grid();
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0, 1);
   const auto f = sphere_fractions(g, {0.03, 0.03, 0.04}, 0.025, 3);

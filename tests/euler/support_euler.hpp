@@ -28,6 +28,9 @@ private:
 EulerSolver make_shock_tube(int n, Primitive left, Primitive right, double x0, double gamma,
                             SolverOptions opt = {});
 
+/// Gelatin and void on a grid of `cells` of 4 mm, walls at x-, y- and z-, outflow elsewhere.
+EulerSolver gelatin_box(std::array<int, 3> cells, SolverOptions opt = {});
+
 /// A gelatin sphere (density +-2 % at random) in a 16 x 16 x 18 box, walls at x-, y-, z-,
 /// outflow elsewhere, random nodal velocities downwards (about -70 m/s).
 EulerSolver random_sphere_box(unsigned seed, SolverOptions opt = {});

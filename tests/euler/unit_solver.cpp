@@ -38,8 +38,7 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
                      T.boundary_energy_J, T.wall_impulse_N_s[2], T.outflow_momentum_N_s[2],
                      s.kinetic_energy(), s.internal_energy()})
       r[t].push_back(v);
-    const auto lo = s.box_lo(), hi = s.box_hi();
-    for (int d = 0; d < 3; ++d) r[t].push_back(lo[d]), r[t].push_back(hi[d]);
+    for (unsigned char a : s.active().mask()) r[t].push_back(a);
   }
   omp_set_num_threads(saved);
   ASSERT_EQ(r[0].size(), r[1].size());

@@ -32,7 +32,7 @@ std::vector<double> record(const EulerSolver& s) {
   r.insert(r.end(), T.face_impulse_z_N_s.begin(), T.face_impulse_z_N_s.end());
   r.insert(r.end(), T.outflow_mass_kg.begin(), T.outflow_mass_kg.end());
   r.insert(r.end(), T.debris_mass_kg.begin(), T.debris_mass_kg.end());
-  for (int d = 0; d < 3; ++d) r.push_back(s.box_lo()[d]), r.push_back(s.box_hi()[d]);
+  for (unsigned char a : s.active().mask()) r.push_back(a);
   return r;
 }
 

@@ -1,0 +1,133 @@
+#pragma once
+// Sparse activity of the Euler grid (docs/euler.md, "Active bricks"): the grid is cut into bricks
+// of edge^3 cells; a brick is active when it, or a brick within `halo` bricks of it, holds mass.
+// The solver's kernels walk only the active bricks, plane by plane and row by row in the order
+// of a dense loop, so every reduction sums the same non-zero terms in the same order as over
+// the whole grid (void cells contribute exact zeros). The set is derived from the masses alone,
+// so a restored state rebuilds it.
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace si::euler {
+
+/// What an index along one axis counts: cells (n of them), nodes (n + 1), cell faces normal to
+/// that axis (n + 1) or the node control-volume faces of the remap (n + 2). Cells and nodes
+/// belong to one brick; faces and node-CV faces are walked closed, so the face on the far side
+/// of a run's last cell is included (it is shared with the next brick, possibly inactive).
+enum class Along : unsigned char { cell, node, face, psi };
+
+class BrickSet {
+public:
+  BrickSet() = default;
+  /// Bricks of edge^3 cells over a grid of `cells`; none active.
+  BrickSet(std::array<int, 3> cells, int edge, int halo);
+
+  int edge() const { return edge_; }
+  int halo() const { return halo_; }
+  std::array<int, 3> bricks() const { return nb_; }
+  std::size_t num_bricks() const { return mask_.size(); }
+  std::size_t brick_index(int bx, int by, int bz) const {
+    return static_cast<std::size_t>(bx) +
+           static_cast<std::size_t>(nb_[0]) * (by + static_cast<std::size_t>(nb_[1]) * bz);
+  }
+  bool active(std::size_t b) const { return mask_[b] != 0; }
+  bool cell_active(int i, int j, int k) const {
+    return mask_[brick_index(i / edge_, j / edge_, k / edge_)] != 0;
+  }
+  std::span<const unsigned char> mask() const { return mask_; }
+  /// Active bricks in index order.
+  std::span<const std::size_t> active_list() const { return list_; }
+  long long active_cells() const { return active_cells_; }
+  /// Cell index range [lo, hi) of brick b along axis a.
+  std::pair<int, int> cells_of(int a, int b) const {
+    return {b * edge_, std::min((b + 1) * edge_, n_[a])};
+  }
+
+  /// Node index range [lo, hi) that brick b owns along axis a (the last one also the far nodes).
+  std::pair<int, int> nodes_of(int a, int b) const {
+    return {b * edge_, upper(a, Along::node, b + 1)};
+  }
+
+  /// Activity from the bricks that hold mass (`occupied`, one flag per brick): those and every
+  /// brick within the halo (Chebyshev distance in bricks).
+  void set_occupied(std::span<const unsigned char> occupied);
+  /// Every brick active (the dense reference).
+  void set_all();
+
+  /// Planes [k0, k1) along z of kind `az` that hold anything active.
+  std::pair<int, int> planes(Along az) const {
+    if (list_.empty()) return {0, 0};
+    return {zlo_ * edge_, upper(2, az, zhi_)};
+  }
+  /// fn(j, i0, i1) for every row j of plane k with its active index runs [i0, i1) along x, in
+  /// dense order (j ascending, then i) for cells and nodes; closed kinds (face, psi) along y or
+  /// z repeat the rows shared by two bricks.
+  template <class Fn>
+  void rows(int k, Along az, Along ay, Along ax, Fn&& fn) const {
+    const int bz = owner(2, k);
+    if (closed(az) && k % edge_ == 0 && k > 0 && k / edge_ == bz) layer_rows(bz - 1, ay, ax, fn);
+    layer_rows(bz, ay, ax, fn);
+  }
+  /// fn(t1, t2) over the indices on domain face f (x-, x+, y-, ...: normal d = f / 2) that belong
+  /// to active bricks, t1 along (d + 1) % 3 and t2 along (d + 2) % 3, both of kind `kind` (node or
+  /// cell); t2 outer, t1 inner: the dense order, so tallies sum the same terms the same way.
+  template <class Fn>
+  void on_face(int f, Along kind, Fn&& fn) const {
+    const int d = f / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    if (list_.empty()) return;
+    const int bd = f % 2 == 0 ? 0 : nb_[d] - 1;
+    for (int t2 = 0; t2 < n_[d2] + (kind == Along::node); ++t2)
+      for (int b1 = 0; b1 < nb_[d1]; ++b1) {
+        int b[3];
+        b[d] = bd, b[d1] = b1, b[d2] = owner(d2, t2);
+        if (!mask_[brick_index(b[0], b[1], b[2])]) continue;
+        for (int t1 = b1 * edge_, t1e = upper(d1, kind, b1 + 1); t1 < t1e; ++t1) fn(t1, t2);
+      }
+  }
+
+private:
+  static bool closed(Along a) { return a == Along::face || a == Along::psi; }
+  /// Brick along axis a that owns index t (the last brick also owns the layers past the cells).
+  int owner(int a, int t) const { return std::min(t / edge_, nb_[a] - 1); }
+  /// End of the index range of bricks [., b1) along a for kind `kind`.
+  int upper(int a, Along kind, int b1) const {
+    const bool last = b1 == nb_[a];
+    switch (kind) {
+    case Along::cell:
+      return last ? n_[a] : b1 * edge_;
+    case Along::node:
+      return last ? n_[a] + 1 : b1 * edge_;
+    case Along::face:
+      return (last ? n_[a] : b1 * edge_) + 1;
+    case Along::psi:
+      return (last ? n_[a] + 1 : b1 * edge_) + 1;
+    }
+    return 0;
+  }
+  template <class Fn>
+  void layer_rows(int bz, Along ay, Along ax, Fn& fn) const {
+    for (int by = 0; by < nb_[1]; ++by) {
+      const std::size_t r = static_cast<std::size_t>(by) + static_cast<std::size_t>(nb_[1]) * bz;
+      const int q0 = row_start_[r], q1 = row_start_[r + 1];
+      if (q0 == q1) continue;
+      for (int j = by * edge_, je = upper(1, ay, by + 1); j < je; ++j)
+        for (int q = q0; q < q1; ++q) fn(j, runs_[q].first * edge_, upper(0, ax, runs_[q].second));
+    }
+  }
+  void rebuild();
+
+  std::array<int, 3> n_{0, 0, 0}, nb_{0, 0, 0};
+  int edge_ = 8, halo_ = 1;
+  std::vector<unsigned char> mask_;
+  std::vector<std::size_t> list_;
+  std::vector<int> row_start_;            ///< per brick row (by, bz): its runs in runs_
+  std::vector<std::pair<int, int>> runs_; ///< maximal runs [bx0, bx1) of active bricks
+  int zlo_ = 0, zhi_ = 0;                 ///< active brick layers [zlo_, zhi_)
+  long long active_cells_ = 0;
+};
+
+} // namespace si::euler
