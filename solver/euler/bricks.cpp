@@ -64,6 +64,36 @@ void BrickSet::rebuild() {
     }
   row_start_.back() = static_cast<int>(runs_.size());
   if (list_.empty()) zlo_ = zhi_ = 0;
+  // The closing runs: a brick row's runs less the runs of the next row in y or in z.
+  const auto less = [&](std::size_t r, std::size_t other, bool has_other,
+                        std::vector<std::pair<int, int>>& out) {
+    const int q1 = row_start_[r + 1];
+    int o = has_other ? row_start_[other] : 0;
+    const int o1 = has_other ? row_start_[other + 1] : 0;
+    for (int q = row_start_[r]; q < q1; ++q) {
+      int lo = runs_[q].first;
+      const int hi = runs_[q].second;
+      while (o < o1 && runs_[o].second <= lo) ++o;
+      for (int p = o; p < o1 && runs_[p].first < hi && lo < hi; ++p) {
+        if (runs_[p].first > lo) out.emplace_back(lo, runs_[p].first);
+        lo = std::max(lo, runs_[p].second);
+      }
+      if (lo < hi) out.emplace_back(lo, hi);
+    }
+  };
+  const std::size_t rows = static_cast<std::size_t>(nb_[1]) * nb_[2];
+  close_y_.clear(), close_z_.clear();
+  close_y_start_.assign(rows + 1, 0), close_z_start_.assign(rows + 1, 0);
+  for (int bz = 0; bz < nb_[2]; ++bz)
+    for (int by = 0; by < nb_[1]; ++by) {
+      const std::size_t r = static_cast<std::size_t>(by) + static_cast<std::size_t>(nb_[1]) * bz;
+      close_y_start_[r] = static_cast<int>(close_y_.size());
+      less(r, r + 1, by + 1 < nb_[1], close_y_);
+      close_z_start_[r] = static_cast<int>(close_z_.size());
+      less(r, r + nb_[1], bz + 1 < nb_[2], close_z_);
+    }
+  close_y_start_[rows] = static_cast<int>(close_y_.size());
+  close_z_start_[rows] = static_cast<int>(close_z_.size());
 }
 
 } // namespace si::euler

@@ -15,9 +15,10 @@
 namespace si::euler {
 
 /// What an index along one axis counts: cells (n of them), nodes (n + 1), cell faces normal to
-/// that axis (n + 1) or the node control-volume faces of the remap (n + 2). Cells and nodes
-/// belong to one brick; faces and node-CV faces are walked closed, so the face on the far side
-/// of a run's last cell is included (it is shared with the next brick, possibly inactive).
+/// that axis (n + 1) or the node control-volume faces of the remap (n + 2). Each index belongs to
+/// one brick, the last brick also owning the layers past its cells. Faces and node-CV faces are
+/// walked closed: a brick's faces plus, where the next brick is inactive, the face on the far
+/// side of its last cell (so both faces of every active cell or node are walked, each once).
 enum class Along : unsigned char { cell, node, face, psi };
 
 class BrickSet {
@@ -61,16 +62,30 @@ public:
   /// Planes [k0, k1) along z of kind `az` that hold anything active.
   std::pair<int, int> planes(Along az) const {
     if (list_.empty()) return {0, 0};
-    return {zlo_ * edge_, upper(2, az, zhi_)};
+    return {zlo_ * edge_, upper(2, az, zhi_) + (closed(az) ? 1 : 0)};
   }
   /// fn(j, i0, i1) for every row j of plane k with its active index runs [i0, i1) along x, in
-  /// dense order (j ascending, then i) for cells and nodes; closed kinds (face, psi) along y or
-  /// z repeat the rows shared by two bricks.
+  /// dense order (j ascending, then i) for cells and nodes. At most one of az and ay may be a
+  /// closed kind (face, psi); the closing rows of a brick row come after its own rows.
   template <class Fn>
   void rows(int k, Along az, Along ay, Along ax, Fn&& fn) const {
     const int bz = owner(2, k);
-    if (closed(az) && k % edge_ == 0 && k > 0 && k / edge_ == bz) layer_rows(bz - 1, ay, ax, fn);
-    layer_rows(bz, ay, ax, fn);
+    // The plane on the far side of the layer below, where the brick above is inactive.
+    if (closed(az) && k % edge_ == 0 && k > 0 && k / edge_ == bz)
+      for (int by = 0; by < nb_[1]; ++by) {
+        const std::size_t r = row(by, bz - 1);
+        for (int j = by * edge_, je = row_end(1, ay, by + 1); j < je; ++j)
+          walk(j, ax, close_z_start_[r], close_z_start_[r + 1], close_z_, fn);
+      }
+    for (int by = 0; by < nb_[1]; ++by) {
+      const std::size_t r = row(by, bz);
+      const int q0 = row_start_[r], q1 = row_start_[r + 1];
+      if (q0 == q1) continue;
+      for (int j = by * edge_, je = row_end(1, ay, by + 1); j < je; ++j)
+        walk(j, ax, q0, q1, runs_, fn);
+      if (closed(ay) && by + 1 < nb_[1])
+        walk((by + 1) * edge_, ax, close_y_start_[r], close_y_start_[r + 1], close_y_, fn);
+    }
   }
   /// fn(t1, t2) over the indices on domain face f (x-, x+, y-, ...: normal d = f / 2) that belong
   /// to active bricks, t1 along (d + 1) % 3 and t2 along (d + 2) % 3, both of kind `kind` (node or
@@ -93,30 +108,25 @@ private:
   static bool closed(Along a) { return a == Along::face || a == Along::psi; }
   /// Brick along axis a that owns index t (the last brick also owns the layers past the cells).
   int owner(int a, int t) const { return std::min(t / edge_, nb_[a] - 1); }
-  /// End of the index range of bricks [., b1) along a for kind `kind`.
+  /// End of the index range that bricks [., b1) own along a for kind `kind`.
   int upper(int a, Along kind, int b1) const {
-    const bool last = b1 == nb_[a];
-    switch (kind) {
-    case Along::cell:
-      return last ? n_[a] : b1 * edge_;
-    case Along::node:
-      return last ? n_[a] + 1 : b1 * edge_;
-    case Along::face:
-      return (last ? n_[a] : b1 * edge_) + 1;
-    case Along::psi:
-      return (last ? n_[a] + 1 : b1 * edge_) + 1;
-    }
-    return 0;
+    if (b1 < nb_[a]) return b1 * edge_;
+    return n_[a] + (kind == Along::node || kind == Along::psi ? 1 : 0);
   }
+  /// End of the rows a brick row walks: its own, and for a closed kind the far face of the last.
+  int row_end(int a, Along kind, int b1) const {
+    return upper(a, kind, b1) + (closed(kind) && b1 == nb_[a] ? 1 : 0);
+  }
+  std::size_t row(int by, int bz) const {
+    return static_cast<std::size_t>(by) + static_cast<std::size_t>(nb_[1]) * bz;
+  }
+  /// fn(j, i0, i1) for the runs [q0, q1) of `runs` (in bricks) along x; a closed kind takes the
+  /// face past each run's end too (runs are maximal, so that face is no other run's).
   template <class Fn>
-  void layer_rows(int bz, Along ay, Along ax, Fn& fn) const {
-    for (int by = 0; by < nb_[1]; ++by) {
-      const std::size_t r = static_cast<std::size_t>(by) + static_cast<std::size_t>(nb_[1]) * bz;
-      const int q0 = row_start_[r], q1 = row_start_[r + 1];
-      if (q0 == q1) continue;
-      for (int j = by * edge_, je = upper(1, ay, by + 1); j < je; ++j)
-        for (int q = q0; q < q1; ++q) fn(j, runs_[q].first * edge_, upper(0, ax, runs_[q].second));
-    }
+  void walk(int j, Along ax, int q0, int q1, const std::vector<std::pair<int, int>>& runs,
+            Fn& fn) const {
+    for (int q = q0; q < q1; ++q)
+      fn(j, runs[q].first * edge_, upper(0, ax, runs[q].second) + (closed(ax) ? 1 : 0));
   }
   void rebuild();
 
@@ -126,7 +136,11 @@ private:
   std::vector<std::size_t> list_;
   std::vector<int> row_start_;            ///< per brick row (by, bz): its runs in runs_
   std::vector<std::pair<int, int>> runs_; ///< maximal runs [bx0, bx1) of active bricks
-  int zlo_ = 0, zhi_ = 0;                 ///< active brick layers [zlo_, zhi_)
+  /// Per brick row, its runs less those of the next row in y (close_y_) or in z (close_z_):
+  /// where a closed walk takes the face on the far side.
+  std::vector<int> close_y_start_, close_z_start_;
+  std::vector<std::pair<int, int>> close_y_, close_z_;
+  int zlo_ = 0, zhi_ = 0; ///< active brick layers [zlo_, zhi_)
   long long active_cells_ = 0;
 };
 

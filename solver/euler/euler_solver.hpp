@@ -39,8 +39,9 @@ struct SolverOptions {
   /// Sparse activity (docs/euler.md): bricks of brick_edge^3 cells that hold mass, and those
   /// within brick_halo bricks of them, are computed; the rest is void at rest and costs nothing.
   /// The halo must span at least 2 cells (material moves at most one cell a cycle and the
-  /// stencils read one more). sparse = false computes every brick (the dense reference).
-  int brick_edge = 8;
+  /// stencils read one more). sparse = false computes every brick (the dense reference). Bricks
+  /// of 2 cells were the fastest on wilbeck_117 and plate_154_coarse (docs/performance.md).
+  int brick_edge = 2;
   int brick_halo = 1;
   bool sparse = true;
   /// Fewer active cells than this run on one thread: each cycle has ~30 parallel regions and

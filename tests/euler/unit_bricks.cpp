@@ -100,7 +100,8 @@ int first_active_x(const EulerSolver& s) {
 } // namespace
 
 TEST(Bricks, OnlyBricksNearABlobAreActive) {
-  SolverOptions opt; // bricks of 8^3 cells, halo of one brick
+  SolverOptions opt;
+  opt.brick_edge = 8; // halo of one brick
   EulerSolver s = moving_blob({64, 64, 64}, {28, 28, 28}, 5, 0, 3, opt);
   EXPECT_EQ(mask_of(s), expected_mask(s));
   // The ball spans cells 23..32 in each direction: bricks 2..4, with the halo 1..5 at most
