@@ -7,6 +7,8 @@
 #include "euler/euler_solver.hpp"
 
 #include <benchmark/benchmark.h>
+#include <chrono>
+#include <cstdio>
 #include <memory>
 #include <omp.h>
 
@@ -162,3 +164,46 @@ BENCHMARK(BM_EulerSparsePancake)
     ->Iterations(10)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The Wilbeck impact of wilbeck_117 (quarter model, 5 mm cells, 47 x 47 x 49, a 70 x 127 mm
+// gelatin cylinder at 117 m/s onto the wall) run to 2.17 ms: per block of 30 cycles, the cost per
+// cycle against the cells holding gelatin and the active cells (printed as a table; the
+// counters are the totals). One thread.
+static void BM_EulerWilbeckTrace(benchmark::State& state) {
+  omp_set_num_threads(1);
+  for (auto _ : state) {
+    si::GridSpec g;
+    const double h = 0.005;
+    g.cells = {47, 47, 49};
+    g.spacing = {h, h, h};
+    const MaterialModel gel = hugoniot_material("gelatin", 950, 1483, 2.0);
+    std::array<FaceBc, 6> bc{FaceBc::wall,    FaceBc::outflow, FaceBc::wall,
+                             FaceBc::outflow, FaceBc::wall,    FaceBc::outflow};
+    EulerSolver s(g, {gel, void_material()}, bc);
+    const auto f = cylinder_fractions(g, 0, 0, 0.035, h, h + 0.127, 3);
+    for (std::size_t c = 0; c < g.num_cells(); ++c)
+      if (f[c] > 0) s.set_material(c, 0, f[c], 950, 0.0);
+    s.fill_void();
+    s.set_velocity_where_mass(0, 0, -117);
+    s.initialise();
+    std::printf("cycle  material_cells  active_cells  ms_per_cycle  material_Mcc_per_s\n");
+    double material = 0, active = 0;
+    while (s.time() < 2.171e-3) {
+      long long mat = 0, act = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < 30; ++i) {
+        s.step();
+        act += s.active_cells();
+      }
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      for (std::size_t c = 0; c < g.num_cells(); ++c) mat += s.mass(0)[c] > 0 ? 1 : 0;
+      material += 30.0 * mat, active += act;
+      std::printf("%5lld  %14lld  %12lld  %12.3f  %18.2f\n", s.cycle(), mat, act / 30,
+                  1e3 * dt / 30, 30.0 * mat / dt * 1e-6);
+    }
+    state.counters["material_cell_cycles"] = material;
+    state.counters["active_cell_cycles"] = active;
+  }
+}
+BENCHMARK(BM_EulerWilbeckTrace)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

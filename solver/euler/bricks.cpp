@@ -10,6 +10,12 @@ BrickSet::BrickSet(std::array<int, 3> cells, int edge, int halo)
   if (edge < 1 || halo < 0) throw std::invalid_argument("BrickSet: edge < 1 or halo < 0");
   for (int d = 0; d < 3; ++d) nb_[d] = (n_[d] + edge - 1) / edge;
   mask_.assign(static_cast<std::size_t>(nb_[0]) * nb_[1] * nb_[2], 0);
+  const std::size_t stride[3] = {1, static_cast<std::size_t>(nb_[0]),
+                                 static_cast<std::size_t>(nb_[0]) * nb_[1]};
+  for (int a = 0; a < 3; ++a) {
+    at_[a].resize(static_cast<std::size_t>(n_[a]));
+    for (int t = 0; t < n_[a]; ++t) at_[a][static_cast<std::size_t>(t)] = (t / edge) * stride[a];
+  }
   rebuild();
 }
 

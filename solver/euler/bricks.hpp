@@ -36,8 +36,11 @@ public:
            static_cast<std::size_t>(nb_[0]) * (by + static_cast<std::size_t>(nb_[1]) * bz);
   }
   bool active(std::size_t b) const { return mask_[b] != 0; }
+  /// Whether cell (i, j, k) lies in an active brick (table look-ups, no division: the remap asks
+  /// it four times per node-CV face).
   bool cell_active(int i, int j, int k) const {
-    return mask_[brick_index(i / edge_, j / edge_, k / edge_)] != 0;
+    return mask_[at_[0][static_cast<std::size_t>(i)] + at_[1][static_cast<std::size_t>(j)] +
+                 at_[2][static_cast<std::size_t>(k)]] != 0;
   }
   std::span<const unsigned char> mask() const { return mask_; }
   /// Active bricks in index order.
@@ -133,6 +136,7 @@ private:
   std::array<int, 3> n_{0, 0, 0}, nb_{0, 0, 0};
   int edge_ = 8, halo_ = 1;
   std::vector<unsigned char> mask_;
+  std::array<std::vector<std::size_t>, 3> at_; ///< per axis: cell index -> brick index offset
   std::vector<std::size_t> list_;
   std::vector<int> row_start_;            ///< per brick row (by, bz): its runs in runs_
   std::vector<std::pair<int, int>> runs_; ///< maximal runs [bx0, bx1) of active bricks
