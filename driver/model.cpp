@@ -8,10 +8,29 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
+#include <utility>
 
 namespace si::driver {
 
 using euler::FaceBc;
+
+namespace {
+
+/// A projectile shorter or narrower than one cell is not resolved, and a much smaller one makes
+/// Gmsh's face mesher throw from inside its own OpenMP region, which ends the process (a mutant
+/// with length_m = 1e-30): refused before any work.
+void check_projectile_resolved(const Case& c) {
+  const double h = c.euler.cell_size_m;
+  for (const auto& [key, v] : {std::pair{"projectile.length_m", c.projectile.length_m},
+                               std::pair{"projectile.diameter_m", c.projectile.diameter_m}})
+    if (!(v >= h))
+      throw InputError(c.source_file, 0, key,
+                       fmt::format("{} m is less than one Euler cell ({} m): the projectile is "
+                                   "not resolved; use a smaller euler.cell_size_m",
+                                   v, h));
+}
+
+} // namespace
 
 double clear_standoff_m(const Case& c) {
   return std::max(c.projectile.standoff_m, c.euler.cell_size_m);
@@ -26,6 +45,7 @@ RigidPlateModel make_rigid_plate_model(const Case& c) {
   const double h = e.cell_size_m;
   if (!(h > 0) || h > 0.05)
     throw InputError(c.source_file, 0, "euler.cell_size_m", "must be in (0, 0.05] m");
+  check_projectile_resolved(c);
   const auto [sym_x, sym_y] = mirror_planes(e.symmetry);
   if ((sym_x && c.projectile.aim_point_m[0] != 0.0) ||
       (sym_y && c.projectile.aim_point_m[1] != 0.0))
@@ -89,6 +109,7 @@ GridSpec coupled_grid(const Case& c) {
   const double h = e.cell_size_m;
   if (!(h > 0) || h > 0.05)
     throw InputError(c.source_file, 0, "euler.cell_size_m", "must be in (0, 0.05] m");
+  check_projectile_resolved(c);
   const double R = 0.5 * c.projectile.diameter_m;
   const int nlat = static_cast<int>(std::ceil((R + e.lateral_margin_m) / h - 1e-9));
   const int nback = std::max(2, static_cast<int>(std::ceil(e.back_margin_m / h - 1e-9)));

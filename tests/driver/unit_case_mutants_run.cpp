@@ -56,6 +56,10 @@ TEST(CaseMutants, EveryMutantThatLoadsRunsOrStopsWithAClearError) {
       ++unread; // the reading test checks these rejections
       continue;
     }
+    if (const char* trace = std::getenv("SI_MUTANTS_TRACE")) { // a folder: which mutant crashed
+      std::ofstream(fs::path(trace) / "last_mutant.toml") << mutated;
+      std::fprintf(stderr, "%s\n", file.c_str());
+    }
     c.run.max_cycles = 3;
     c.run.threads = 1;
     const fs::path dir = root / std::to_string(n);

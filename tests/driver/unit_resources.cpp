@@ -127,6 +127,13 @@ TEST(Resources, AnEulerStepOutOfScaleIsRefusedBeforeAnyWork) {
   Case long_run = shipped("wilbeck_117_coarse");
   long_run.run.end_time_s = 1e3;
   EXPECT_EQ(refuse(long_run, "end_time"), std::make_pair(std::string("run.end_time_s"), true));
+  // A projectile of 1e-30 m (a mutant) made Gmsh throw from its own threads and end the process.
+  Case flat = shipped("plate_154_coarse");
+  flat.projectile.length_m = 1e-30;
+  EXPECT_EQ(refuse(flat, "length"), std::make_pair(std::string("projectile.length_m"), true));
+  Case thin = shipped("wilbeck_117_coarse");
+  thin.projectile.diameter_m = 0.5 * thin.euler.cell_size_m;
+  EXPECT_EQ(refuse(thin, "diameter"), std::make_pair(std::string("projectile.diameter_m"), true));
   // Every shipped case is far inside both limits.
   for (const char* name : {"plate_154", "halfring_center_134", "plate_springs_154", "wilbeck_250"})
     EXPECT_NO_THROW(check_resources(shipped(name), estimate_resources(shipped(name)), 1e15, 1e15))
