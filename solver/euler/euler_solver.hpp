@@ -45,9 +45,13 @@ struct SolverOptions {
   int brick_halo = 1;
   bool sparse = true;
   /// Fewer active cells than this run on one thread: each cycle has ~30 parallel regions and
-  /// on a shared machine a descheduled thread stalls every barrier (the 28k-cell 117 m/s case
-  /// took 72 s on 2 contended threads, 7 s on 1).
-  long long parallel_min_cells = 131072;
+  /// on a shared machine a descheduled thread stalls every barrier (the 28k-cell 117 m/s box
+  /// took 72 s on 2 contended threads, 7 s on 1). Counted over the active bricks, which are far
+  /// fewer than the old box's cells, so the limit was re-measured on 2 quiet threads
+  /// (2026-12-17): 131,072 -> 32,768 -> 8,192 took the paper plate probe to its momentum end
+  /// from 75.1 to 64.6 to 57.5 s, gelplate3 from 24.8 to 24.8 to 16.3 s and wilbeck_117 to
+  /// 8.95 s (9.78 s at 32,768); the unit suite under ctest -j2 did not slow down.
+  long long parallel_min_cells = 8192;
 };
 
 /// Running totals (SI) over the run, for histories and balances.
