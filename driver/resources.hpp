@@ -33,7 +33,8 @@ inline constexpr double kRigidCellCyclesPerS = 3.6e6, kCoupledCellCyclesPerS = 1
 /// Limits on the stepping the estimate foresees: a coupled cycle takes ceil(dt_shell / dt_euler)
 /// Euler sub-steps (a gelatin sound speed a million times too high made that 1e6 per cycle: the
 /// run never ends); a run to its end takes `cycles`. Both are far above every real case (the
-/// shipped cases: at most 4 sub-steps and 11,000 cycles).
+/// shipped cases: one sub-step, the shell step being 0.15-0.43 of the Euler step, and at most
+/// 4,012 cycles to their end time, softimpact info).
 inline constexpr double kMaxEulerSubSteps = 1000, kMaxCycles = 1e8;
 
 inline constexpr double kBaseBytes = 1.5e8, kBytesPerCell = 700, kBytesPerShell = 2500,
