@@ -38,25 +38,22 @@ std::string gib(double bytes) {
 
 /// The key that sets the Euler step when it is out of scale: the gelatin's sound speed (from its
 /// density and EOS) when that is far above any real soft projectile's, else the cell size.
-const char* euler_step_key(const Case& c, const ResourceEstimate& e) {
-  const double speed = c.run.dt_safety * c.euler.cell_size_m / std::max(1e-300, e.dt_euler_s);
-  return speed > 2e4 ? "projectile.density_kg_m3" : "euler.cell_size_m";
+const char* euler_step_key(const ResourceEstimate& e) {
+  return e.sound_speed_m_s > 2e4 ? "projectile.density_kg_m3" : "euler.cell_size_m";
 }
 
 void check_stepping(const Case& c, const ResourceEstimate& e) {
   if (e.dt_shell_s > 0 && e.dt_euler_s > 0 && e.dt_shell_s / e.dt_euler_s > kMaxEulerSubSteps)
     throw InputError(
-        c.source_file, 0, euler_step_key(c, e),
+        c.source_file, 0, euler_step_key(e),
         fmt::format("the Euler step ({:.3g} s, cell size / (sound speed + impact speed), the sound "
                     "speed {:.3g} m/s) is {:.3g} times shorter than the shell step ({:.3g} s): "
                     "each cycle would take that many Euler sub-steps (limit {:.0f}); check the "
                     "projectile's density and EOS, or the cell size",
-                    e.dt_euler_s,
-                    c.run.dt_safety * c.euler.cell_size_m / e.dt_euler_s -
-                        c.projectile.velocity_m_s,
-                    e.dt_shell_s / e.dt_euler_s, e.dt_shell_s, kMaxEulerSubSteps));
+                    e.dt_euler_s, e.sound_speed_m_s, e.dt_shell_s / e.dt_euler_s, e.dt_shell_s,
+                    kMaxEulerSubSteps));
   if (e.cycles > kMaxCycles) {
-    const bool gelatin = std::string_view(euler_step_key(c, e)) == "projectile.density_kg_m3";
+    const bool gelatin = std::string_view(euler_step_key(e)) == "projectile.density_kg_m3";
     throw InputError(c.source_file, 0, gelatin ? "projectile.density_kg_m3" : "run.end_time_s",
                      fmt::format("the run would take about {:.3g} cycles (a stable step of {:.3g} "
                                  "s to the end; limit {:.0g}): check the end time, the "
@@ -103,6 +100,7 @@ ResourceEstimate estimate_resources(const Case& c) {
                         ? gel.eos.gruneisen.c_m_s
                         : std::sqrt(std::max(0.0, gel.eos.polynomial.c[1]) /
                                     std::max(1e-30, c.projectile.density_kg_m3));
+  e.sound_speed_m_s = c0;
   e.dt_euler_s = c.run.dt_safety * c.euler.cell_size_m / (c0 + c.projectile.velocity_m_s);
   const auto& f = c.target.resolved;
   if (coupled && area > 0)

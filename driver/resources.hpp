@@ -16,6 +16,7 @@ struct ResourceEstimate {
   double memory_bytes = 0;               ///< resident memory, upper estimate
   double disk_bytes = 0;                 ///< frames and histories, upper estimate
   double dt_euler_s = 0, dt_shell_s = 0; ///< stable steps at the start (0: no shell)
+  double sound_speed_m_s = 0;            ///< the gelatin's, from its EOS and density
   double cycles = 0;                     ///< to the end time (the momentum rule: its latest end)
   double seconds_1thread = 0;            ///< wall time on one thread, from the measured rates
 };

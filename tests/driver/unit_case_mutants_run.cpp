@@ -1,8 +1,8 @@
 // Mutated case files that load are run (issue 13: "mutated cases are read, not run" was the gap).
 // 200 mutants of the coarse shipped cases (SI_MUTANTS in the environment sets another count:
-// the ctest `mutants_1000` under label `fuzz` runs 1,000) (support_mutation.hpp), each run for 3
-// cycles into its own folder. Each one ends in one of three clear ways: the 3 cycles with finite
-// histories; an InputError naming the file and a line or key, before anything is written (no
+// the ctest `si_driver_mutants_1000` under label `fuzz` runs 1,000) (support_mutation.hpp), each
+// run for 3 cycles into its own folder. Each one ends in one of three clear ways: the 3 cycles with
+// finite histories; an InputError naming the file and a line or key, before anything is written (no
 // folder); or a SolverError that says why, with a summary of status "failed" in the folder. Never
 // another exception, a crash, or a hang (each mutant is timed). Deterministic (fixed seed).
 #include "core/error.hpp"

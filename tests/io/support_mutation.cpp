@@ -1,7 +1,8 @@
 #include "support_mutation.hpp"
 
+#include "io/case/file_util.hpp"
+
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 
 namespace si::test {
@@ -58,10 +59,7 @@ std::vector<std::pair<std::string, std::string>> read_case_files(const std::file
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (keep && !keep(name)) continue;
-    std::ifstream in(e.path());
-    std::stringstream ss;
-    ss << in.rdbuf();
-    files.emplace_back(name, ss.str());
+    files.emplace_back(name, io::read_file(e.path()));
   }
   std::sort(files.begin(), files.end());
   return files;
