@@ -1,6 +1,7 @@
 #include "driver/model.hpp"
 
 #include "core/error.hpp"
+#include "driver/observables.hpp"
 #include "io/case/case_file.hpp"
 #include "meshing/projectile.hpp"
 #include "meshing/targets.hpp"
@@ -224,6 +225,9 @@ CoupledModel make_coupled_model(const Case& c, const CoupledRunOptions& opt, Run
   };
   m.probe_near = probe("probe_near"), m.probe_far = probe("probe_far");
   m.probe_mid = probe("probe_edge_middle");
+  m.probe_normal = {boundary_normal(shell, m.probe_near, m.planes),
+                    boundary_normal(shell, m.probe_far, m.planes),
+                    boundary_normal(shell, m.probe_mid, m.planes)};
 
   m.grid = coupled_grid(c);
   if (m.sf > 1)

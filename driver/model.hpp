@@ -102,6 +102,9 @@ struct CoupledModel {
   std::unique_ptr<shell::ShellSolver> shell;
   std::unique_ptr<coupling::CoupledStepper> stepper;
   int probe_near = -1, probe_far = -1, probe_mid = -1;
+  /// Outward in-plane normal of the boundary at each probe node (near, far, mid), initial
+  /// configuration: the direction the paper's Fig. 12 resolves the boundary force along.
+  std::array<std::array<double, 3>, 3> probe_normal{};
   /// Symmetry planes x = 0, y = 0 of the model and the share of the whole target it holds.
   std::array<bool, 2> planes{false, false};
   double sf = 1;

@@ -195,7 +195,7 @@ std::array<double, 3> whole_target(const CoupledModel& m, const std::array<doubl
   return {m.planes[0] ? 0.0 : m.sf * v[0], m.planes[1] ? 0.0 : m.sf * v[1], m.sf * v[2]};
 }
 
-double node_reaction(const CoupledModel& m, int n) {
+double node_reaction(const CoupledModel& m, int n, const std::array<double, 3>& dir) {
   if (n < 0) return 0;
   const std::size_t i = static_cast<std::size_t>(n);
   const auto& s = *m.shell;
@@ -207,7 +207,42 @@ double node_reaction(const CoupledModel& m, int n) {
     if (!m.planes[a] || !on_symmetry_plane(a == 0 ? s.initial_x()[i] : s.initial_y()[i])) continue;
     for (int d = 0; d < 3; ++d) r[d] = d == a ? 0.0 : 2.0 * r[d];
   }
-  return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  return r[0] * dir[0] + r[1] * dir[1] + r[2] * dir[2];
+}
+
+std::array<double, 3> boundary_normal(const shell::ShellSolver& s, int n,
+                                      const std::array<bool, 2>& planes) {
+  if (n < 0) return {};
+  const auto x0 = s.initial_x(), y0 = s.initial_y(), z0 = s.initial_z();
+  const auto p = [&](int k) { return std::array<double, 3>{x0[k], y0[k], z0[k]}; };
+  std::array<double, 3> c{}, nrm{};
+  int count = 0;
+  for (const auto& q : s.quads()) {
+    if (std::find(q.begin(), q.end(), n) == q.end()) continue;
+    const auto a = p(q[0]), b = p(q[1]), cc = p(q[2]), d = p(q[3]);
+    const std::array<double, 3> d1{cc[0] - a[0], cc[1] - a[1], cc[2] - a[2]};
+    const std::array<double, 3> d2{d[0] - b[0], d[1] - b[1], d[2] - b[2]};
+    nrm[0] += d1[1] * d2[2] - d1[2] * d2[1];
+    nrm[1] += d1[2] * d2[0] - d1[0] * d2[2];
+    nrm[2] += d1[0] * d2[1] - d1[1] * d2[0];
+    for (int k = 0; k < 3; ++k) c[k] += 0.25 * (a[k] + b[k] + cc[k] + d[k]);
+    ++count;
+  }
+  if (count == 0) return {};
+  const auto unit = [](std::array<double, 3> v) {
+    const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (auto& e : v) e = l > 0 ? e / l : 0.0;
+    return v;
+  };
+  nrm = unit(nrm);
+  const auto xn = p(n);
+  std::array<double, 3> out{};
+  for (int k = 0; k < 3; ++k) out[k] = xn[k] - c[k] / count;
+  const double along = out[0] * nrm[0] + out[1] * nrm[1] + out[2] * nrm[2];
+  for (int k = 0; k < 3; ++k) out[k] -= along * nrm[k];
+  for (int a = 0; a < 2; ++a)
+    if (planes[a] && on_symmetry_plane(xn[a])) out[a] = 0; // the mirror's half cancels it
+  return unit(out);
 }
 
 std::pair<double, double> erosion_measure_max(const shell::ShellSolver& s) {

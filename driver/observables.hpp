@@ -70,10 +70,21 @@ std::array<double, 3> boundary_layer_mass(const CoupledModel& m);
 /// the mirrored part, the others add up (sf copies).
 std::array<double, 3> whole_target(const CoupledModel& m, const std::array<double, 3>& v);
 
-/// Reaction magnitude of node `n` (support + spring) of the whole target: a node on a symmetry
-/// plane is held half by the model (its mirror the other half), so the in-plane components
-/// double and the normal one cancels. 0 for n < 0.
-double node_reaction(const CoupledModel& m, int n);
+/// Reaction (support + spring force on node `n`) of the whole target, resolved along `dir`: a
+/// node on a symmetry plane is held half by the model (its mirror the other half), so the
+/// in-plane components double and the normal one cancels. With `dir` the boundary's outward
+/// in-plane normal (boundary_normal) this is the paper's Fig. 12 force ("in the plane of the
+/// composite and normal to the boundary"), positive when the support pulls the target outward
+/// (the target in tension). 0 for n < 0.
+double node_reaction(const CoupledModel& m, int n, const std::array<double, 3>& dir);
+
+/// Outward in-plane normal of the target's boundary at node `n`, initial configuration: from the
+/// centroid of the elements that hold the node to the node, less its part along their mean
+/// normal, unit length (a corner gives the diagonal). On an active symmetry plane (`planes`: x = 0,
+/// y = 0) the mirrored elements are counted too: the component across the plane cancels. Zero
+/// for n < 0.
+std::array<double, 3> boundary_normal(const shell::ShellSolver& s, int n,
+                                      const std::array<bool, 2>& planes);
 
 /// The closest approach to erosion (shell::ShellSolver::erosion_measure_max) and the distance
 /// of its element's initial centroid from the impact point (the origin), m.
