@@ -53,6 +53,7 @@ add_subdirectory(solver)
 add_subdirectory(io)
 add_subdirectory(meshing)
 add_subdirectory(driver)
+add_subdirectory(keyword)
 add_subdirectory(gui)
 add_subdirectory(cli)
 if(SI_BUILD_TESTS)
@@ -73,6 +74,7 @@ if(CLANG_FORMAT_PROGRAM)
   file(GLOB_RECURSE SI_ALL_SOURCES CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.[ch]pp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.[ch]pp
        ${CMAKE_CURRENT_SOURCE_DIR}/driver/*.[ch]pp ${CMAKE_CURRENT_SOURCE_DIR}/meshing/*.[ch]pp
+       ${CMAKE_CURRENT_SOURCE_DIR}/keyword/*.[ch]pp
        ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.[ch]pp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.[ch]pp
        ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.[ch]pp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.[ch]pp)
   add_custom_target(format COMMAND ${CLANG_FORMAT_PROGRAM} -i ${SI_ALL_SOURCES}

@@ -26,5 +26,7 @@ void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_history_command(CLI::App& app);
 void add_line_command(CLI::App& app);
+/// export-keyword and import-keyword.
+void add_keyword_commands(CLI::App& app);
 
 } // namespace si::cli

@@ -18,7 +18,7 @@ import sys
 
 FUNCTION_LIMIT = 100
 FILE_LIMIT = 700
-FOLDERS = ("solver", "driver", "io", "meshing", "cli", "gui")
+FOLDERS = ("solver", "driver", "io", "meshing", "keyword", "cli", "gui")
 SUFFIXES = (".cpp", ".hpp", ".h", ".cc")
 
 
