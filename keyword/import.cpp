@@ -35,7 +35,10 @@ bool block_matches(const Entry& e, const std::string& block) {
   const auto v = parse_real(block);
   if (!v) return false;
   // As CardWriter::r printed it: one column less than the field.
-  if (e.width > 0) return parse_real(real_field(*v, e.width - 1)) == e.number;
+  if (e.width > 0) {
+    const auto printed = parse_real(real_field(e.sign * *v, e.width - 1));
+    return printed && e.sign * *printed == e.number;
+  }
   return std::abs(*v - e.number) <= e.tol;
 }
 

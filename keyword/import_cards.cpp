@@ -293,7 +293,7 @@ void read_volume_geometry(Ctx& x) {
     f1.fail("VX", "SoftImpact's projectile moves along -z (VX = VY = 0)");
   const double vz = f1.r(5, "VZ");
   x.m.entries["projectile.velocity_m_s"] = {
-      toml_real(-vz), f1.line(), x.field_name("VZ"), true, -vz, 10, 0};
+      toml_real(-vz), f1.line(), x.field_name("VZ"), true, -vz, 10, 0, -1};
   const FieldReader f = x.card(2, "X0 Y0 Z0 X1 Y1 Z1 R1 R2");
   VolumeGeometry g{f.line(),     f.r(0, "X0"), f.r(1, "Y0"), f.r(2, "Z0"), f.r(3, "X1"),
                    f.r(4, "Y1"), f.r(5, "Z1"), f.r(6, "R1"), f.r(7, "R2")};

@@ -20,8 +20,9 @@ struct Entry {
   std::string field; ///< "*MAT_NULL RO"
   bool real = false;
   double number = 0;
-  int width = 0;  ///< > 0: a card field of this width (the $SI value matches when it prints so)
-  double tol = 0; ///< width == 0: a derived value; the $SI value matches within tol
+  int width = 0;   ///< > 0: a card field of this width (the $SI value matches when it prints so)
+  double tol = 0;  ///< width == 0: a derived value; the $SI value matches within tol
+  double sign = 1; ///< the card holds sign x value (VZ = -speed)
 };
 
 struct Node {
