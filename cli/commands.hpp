@@ -22,6 +22,7 @@ void add_mesh_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_threshold_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_history_command(CLI::App& app);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   si::cli::add_run_command(app);
   si::cli::add_calibrate_command(app);
   si::cli::add_threshold_command(app);
+  si::cli::add_sweep_command(app);
   si::cli::add_render_command(app);
   si::cli::add_plot_command(app);
   si::cli::add_history_command(app);

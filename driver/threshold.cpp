@@ -1,27 +1,17 @@
 #include "driver/threshold.hpp"
 
 #include "core/error.hpp"
-#include "driver/checkpoint.hpp"
+#include "driver/farm.hpp"
 #include "driver/run.hpp"
 #include "io/case/case_file.hpp"
 #include "io/case/file_util.hpp"
 #include "io/results/history_io.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstring>
-#include <fcntl.h>
 #include <fmt/core.h>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <thread>
-#include <unistd.h>
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -37,7 +27,8 @@ ThresholdProbe not_completed() {
   return p;
 }
 
-/// A probe's result from its run's summary (the run in this process, or summary.json read back).
+} // namespace
+
 ThresholdProbe probe_from_summary(const RunSummary& S) {
   ThresholdProbe p;
   p.completed = S.status == "completed";
@@ -59,6 +50,8 @@ ThresholdProbe probe_from_summary(const RunSummary& S) {
   p.run_time_s = S.run_time_s;
   return p;
 }
+
+namespace {
 
 nlohmann::ordered_json probe_json(const ThresholdProbe& p) {
   return {{"velocity_m_s", p.velocity_m_s},
@@ -400,104 +393,19 @@ ThresholdResult find_threshold(double v_lo, double v_hi, double tolerance_m_s,
 
 namespace {
 
-/// Probes as child processes `exe run <folder>/case.toml -o <folder> --threads T`, at most `jobs`
-/// at a time, each one's stdout and stderr in <folder>/log.txt. The result is read back from the
-/// child's summary.json. A child whose summary says "failed" is a SolverError (after the others
-/// end); cancellation (observer) sends SIGTERM to the running children.
+/// The search's probes through the process farm (driver/farm.hpp).
 struct ProcessFarm {
   const Case& base;
-  fs::path exe;
-  int jobs, threads;
+  FarmOptions options;
   bool keep_end_rule;
   RunObserver& obs;
-
-  pid_t spawn(double v, const fs::path& folder) const {
-    fs::create_directories(folder);
-    const Case c = probe_case(base, v, keep_end_rule);
-    const std::string text = io::case_to_toml(c);
-    // A probe stopped after a checkpoint (a SIGTERM, a time limit, a crash of the machine) of
-    // this very case goes on from it; any other starts afresh.
-    std::error_code ec;
-    const bool restart = fs::is_regular_file(folder / kCheckpointFile, ec) &&
-                         fs::is_regular_file(folder / "case.toml", ec) &&
-                         io::read_file(folder / "case.toml") == text;
-    if (!restart) io::write_file_atomic(folder / "case.toml", text);
-    const std::string log = (folder / "log.txt").string();
-    std::vector<std::string> args =
-        restart ? std::vector<std::string>{exe.string(),    "run",       "--restart",
-                                           folder.string(), "--threads", std::to_string(threads)}
-                : std::vector<std::string>{
-                      exe.string(),    "run",       (folder / "case.toml").string(), "-o",
-                      folder.string(), "--threads", std::to_string(threads)};
-    if (restart)
-      obs.on_log(LogLevel::info,
-                 fmt::format("threshold probe at {:.3f} m/s: continues from its checkpoint", v));
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(),
-                                     O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC), 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0)
-      throw std::runtime_error(fmt::format("cannot start {}: {}", exe.string(), strerror(rc)));
-    return pid;
-  }
-
-  /// The probe of a child that exited with `status`; sets `failure` when it failed.
-  ThresholdProbe reap(const fs::path& folder, int status, std::string& failure) const {
-    std::error_code ec;
-    if (!fs::is_regular_file(folder / "summary.json", ec)) {
-      if (failure.empty())
-        failure = fmt::format("probe in {} ended (status {}) without summary.json; see log.txt",
-                              folder.string(), status);
-      return not_completed();
-    }
-    const RunSummary S = summary_from_json(io::read_summary_json(folder / "summary.json"));
-    ThresholdProbe p = probe_from_summary(S);
-    if (S.status == "failed" && failure.empty())
-      failure = fmt::format("{}: {}", folder.filename().string(), S.error.value_or("failed"));
-    return p;
-  }
 
   std::vector<ThresholdProbe> operator()(const std::vector<double>& vs,
                                          const std::vector<fs::path>& dirs,
                                          const ThresholdProbeDone& done) const {
-    std::vector<ThresholdProbe> out(vs.size(), not_completed());
-    std::vector<std::pair<pid_t, std::size_t>> running;
-    std::size_t next = 0;
-    bool cancelled = false;
-    std::string failure;
-    while (next < vs.size() || !running.empty()) {
-      while (!cancelled && failure.empty() && next < vs.size() &&
-             running.size() < static_cast<std::size_t>(jobs)) {
-        running.emplace_back(spawn(vs[next], dirs[next]), next);
-        ++next;
-      }
-      if (!cancelled && obs.cancel_requested()) {
-        cancelled = true;
-        for (const auto& [pid, i] : running) kill(pid, SIGTERM);
-      }
-      if ((cancelled || !failure.empty()) && running.empty()) break;
-      bool reaped = false;
-      for (std::size_t k = 0; k < running.size(); ++k) {
-        int status = 0;
-        if (waitpid(running[k].first, &status, WNOHANG) != running[k].first) continue;
-        const std::size_t i = running[k].second;
-        out[i] = reap(dirs[i], status, failure);
-        if (!cancelled && failure.empty()) done(i, out[i]);
-        running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-        reaped = true;
-        break;
-      }
-      if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    if (!failure.empty() && !cancelled) throw SolverError(failure);
-    return out;
+    std::vector<Case> cases;
+    for (double v : vs) cases.push_back(probe_case(base, v, keep_end_rule));
+    return run_farm(cases, dirs, options, obs, done);
   }
 };
 
@@ -518,9 +426,11 @@ ThresholdResult find_threshold(const Case& base, double v_lo, double v_hi, doubl
   if (options.jobs > 1 || !exe.empty()) {
     if (exe.empty())
       throw InputError("", 0, "--jobs", "a process farm needs the softimpact executable");
-    const ProcessFarm farm{
-        base,          exe, std::max(1, options.jobs), base.run.threads > 0 ? base.run.threads : 1,
-        keep_end_rule, obs};
+    const ProcessFarm farm{base,
+                           {exe, std::max(1, options.jobs),
+                            base.run.threads > 0 ? base.run.threads : 1, "threshold probe"},
+                           keep_end_rule,
+                           obs};
     return find_threshold(v_lo, v_hi, tolerance_m_s, out_dir, obs, ThresholdBatchFn(farm),
                           base.name, options);
   }

@@ -95,6 +95,10 @@ ThresholdResult find_threshold(double v_lo, double v_hi, double tolerance_m_s,
                                const ThresholdProbeFn& probe, const std::string& case_name = {},
                                const ThresholdOptions& options = {});
 
+struct RunSummary;
+/// The probe as the search records it, from a run's summary (the run's own outcome).
+ThresholdProbe probe_from_summary(const RunSummary& s);
+
 /// The probe as the search records it, from a run's summary.json (nullopt-like: completed =
 /// false when the status is not "completed").
 ThresholdProbe probe_from_summary_json(const std::filesystem::path& summary_json);
