@@ -348,10 +348,11 @@ void write_euler(Out& o, const Case& c, const GridSpec& g, std::array<bool, 2> p
   write_gelatin(o, c);
   const int nx = g.cells[0] + 1, ny = g.cells[1] + 1, nz = g.cells[2] + 1;
   std::vector<double> x, y, z;
-  std::vector<int> sym[2];
+  std::vector<int> sym[2], wall;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
+        if (k == 0) wall.push_back(static_cast<int>(x.size()));
         if (i == 0) sym[0].push_back(static_cast<int>(x.size()));
         if (j == 0) sym[1].push_back(static_cast<int>(x.size()));
         x.push_back(g.origin[0] + i * g.spacing[0]);
@@ -383,6 +384,11 @@ void write_euler(Out& o, const Case& c, const GridSpec& g, std::array<bool, 2> p
   if (planes[1]) {
     write_node_set(o, ids::kAleSymYSet, "ale_symmetry_y", sym[1], static_cast<int>(first_node));
     write_spc(o, ids::kAleSymYSet, {0, 1, 0, 0, 0, 0});
+  }
+  // Wilbeck's rigid plate: the grid's bottom face z = 0 is a wall (driver/model.cpp).
+  if (c.target.kind == TargetKind::rigid_plate) {
+    write_node_set(o, ids::kAleWallSet, "ale_wall", wall, static_cast<int>(first_node));
+    write_spc(o, ids::kAleWallSet, {0, 0, 1, 0, 0, 0});
   }
   const ProjectileConfig& p = c.projectile;
   o.kw("INITIAL_VOLUME_FRACTION_GEOMETRY");
@@ -442,18 +448,21 @@ void write_coupling(Out& o, const Case& c) {
 } // namespace
 
 std::string export_deck(const Case& c) {
-  if (c.target.kind == TargetKind::rigid_plate)
-    throw InputError(c.source_file, 0, "target.kind",
-                     "export-keyword writes coupled cases (plate, half_ring); a rigid_plate "
-                     "target is a wall of the Euler grid, not a part");
-  const std::array<bool, 2> planes = driver::symmetry_planes(c);
-  const GridSpec grid = driver::coupled_grid(c);
-  const ShellMesh mesh = meshing::make_target(c.target, c.euler.symmetry);
   Out o;
   write_controls(o, c);
-  write_target(o, c, mesh, planes);
-  write_euler(o, c, grid, planes, static_cast<long long>(mesh.num_nodes()) + 1);
-  write_coupling(o, c);
+  if (c.target.kind == TargetKind::rigid_plate) {
+    // No shells and no coupling: the gelatin in its grid on the wall.
+    const GridSpec grid = driver::make_rigid_plate_model(c).grid;
+    write_euler(o, c, grid, driver::mirror_planes(c.euler.symmetry), 1);
+    o.carded.insert({"target.kind", "euler.symmetry"});
+  } else {
+    const std::array<bool, 2> planes = driver::symmetry_planes(c);
+    const GridSpec grid = driver::coupled_grid(c);
+    const ShellMesh mesh = meshing::make_target(c.target, c.euler.symmetry);
+    write_target(o, c, mesh, planes);
+    write_euler(o, c, grid, planes, static_cast<long long>(mesh.num_nodes()) + 1);
+    write_coupling(o, c);
+  }
 
   std::string head = "*KEYWORD\n";
   head += fmt::format("$ SoftImpact case {} (softimpact export-keyword)\n", c.name.substr(0, 30));

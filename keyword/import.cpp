@@ -92,6 +92,7 @@ GridSpec deck_grid(const DeckModel& m, const std::string& file) {
 namespace detail {
 void derive_target(DeckModel& m, const std::map<std::string, BlockEntry>& block,
                    const std::string& file);
+void derive_rigid_wall(DeckModel& m, double wall_z, const std::string& file);
 } // namespace detail
 
 namespace {
@@ -103,7 +104,7 @@ void put_derived(DeckModel& m, const std::string& key, double v, double tol, int
 
 /// Projectile length and diameter, the Euler cell and margins: values the deck gives only as
 /// geometry.
-void derive_euler(DeckModel& m, const GridSpec& g, const std::string& file) {
+void derive_euler(DeckModel& m, const GridSpec& g, const std::string& file, bool rigid) {
   if (!m.geometry)
     throw InputError(file, m.solid_line, "*INITIAL_VOLUME_FRACTION_GEOMETRY",
                      "missing: the gelatin cylinder that fills the ALE mesh");
@@ -119,9 +120,13 @@ void derive_euler(DeckModel& m, const GridSpec& g, const std::string& file) {
   (void)sy;
   put_derived(m, "euler.lateral_margin_m", nlat * h - p.r1, h, m.solid_line,
               "*ELEMENT_SOLID lateral extent");
-  put_derived(m, "euler.back_margin_m", -g.origin[2], h, m.solid_line, "*ELEMENT_SOLID z min");
-  put_derived(m, "euler.front_margin_m", g.origin[2] + g.cells[2] * h - p.z1, h, m.solid_line,
-              "*ELEMENT_SOLID z max");
+  // The rigid-plate grid starts on the wall, with the nose raised to one cell at least
+  // (driver::clear_standoff_m); the coupled grid reaches back_margin_m below the target.
+  const double nose = rigid ? std::max(p.z0, h) : p.z0;
+  if (!rigid)
+    put_derived(m, "euler.back_margin_m", -g.origin[2], h, m.solid_line, "*ELEMENT_SOLID z min");
+  put_derived(m, "euler.front_margin_m", g.origin[2] + g.cells[2] * h - (nose + p.z1 - p.z0), h,
+              m.solid_line, "*ELEMENT_SOLID z max");
 }
 
 /// The TOML text of the merged entries (dotted keys at the root) and the entry of each line.
@@ -174,13 +179,16 @@ ImportResult import_deck(std::string_view text, const std::string& file,
   const Deck deck = split_deck(text, file);
   DeckModel m = detail::read_model(deck);
   const auto block = read_block(deck);
-  if (m.shells.empty())
-    throw InputError(file, 0, "*ELEMENT_SHELL", "no shells: SoftImpact needs a shell target");
+  // No shells: Wilbeck's rigid plate, a wall of the Euler grid.
+  const bool rigid = m.shells.empty();
   if (m.solids.empty())
     throw InputError(file, 0, "*ELEMENT_SOLID", "no hexahedra: SoftImpact needs the ALE mesh");
   const GridSpec grid = deck_grid(m, file);
-  derive_euler(m, grid, file);
-  detail::derive_target(m, block, file);
+  derive_euler(m, grid, file, rigid);
+  if (rigid)
+    detail::derive_rigid_wall(m, grid.origin[2], file);
+  else
+    detail::derive_target(m, block, file);
 
   // The $SI values: as they are where no card holds the key, the exact value where the card
   // holds it rounded; a card edited since the export wins (and says so).
@@ -203,7 +211,10 @@ ImportResult import_deck(std::string_view text, const std::string& file,
   r.c.source_file.clear();
 
   // The case rebuilds its own meshes: say where they differ from the deck's.
-  const GridSpec g = driver::coupled_grid(r.c);
+  const auto model_grid = [&] {
+    return rigid ? driver::make_rigid_plate_model(r.c).grid : driver::coupled_grid(r.c);
+  };
+  const GridSpec g = model_grid();
   if (g.cells != grid.cells) {
     r.notes.push_back(fmt::format("the margins give an Euler grid of {} x {} x {} cells, the "
                                   "deck's is {} x {} x {}: euler.cells set to the deck's",
@@ -211,12 +222,15 @@ ImportResult import_deck(std::string_view text, const std::string& file,
                                   grid.cells[2]));
     r.c.euler.cells = grid.cells;
   }
-  const GridSpec g2 = driver::coupled_grid(r.c);
+  const GridSpec g2 = model_grid();
   for (int d = 0; d < 3; ++d)
     if (std::abs(g2.origin[d] - grid.origin[d]) > 1e-6 * grid.spacing[0])
       r.notes.push_back(fmt::format("the deck's ALE mesh starts at {} m along {}, SoftImpact's "
                                     "grid at {} m (it is placed around the aim point)",
                                     grid.origin[d], "xyz"[d], g2.origin[d]));
+  r.ignored = std::move(m.ignored);
+  r.notes.insert(r.notes.begin(), m.notes.begin(), m.notes.end());
+  if (rigid) return r;
   const ShellMesh mesh = meshing::make_target(r.c.target, r.c.euler.symmetry);
   double dmax = 0;
   if (mesh.num_nodes() == m.nodes.size() - (grid.cells[0] + 1ull) * (grid.cells[1] + 1ull) *
@@ -236,8 +250,6 @@ ImportResult import_deck(std::string_view text, const std::string& file,
     r.notes.push_back(fmt::format("the case's target mesh ({} nodes, {} shells) is not the "
                                   "deck's ({} shells): SoftImpact meshes the target itself",
                                   mesh.num_nodes(), mesh.num_elements(), m.shells.size()));
-  r.ignored = std::move(m.ignored);
-  r.notes.insert(r.notes.begin(), m.notes.begin(), m.notes.end());
   return r;
 }
 

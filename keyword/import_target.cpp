@@ -161,4 +161,47 @@ void derive_target(DeckModel& m, const std::map<std::string, BlockEntry>& block,
                                            "*ELEMENT_SHELL count"};
 }
 
+void derive_rigid_wall(DeckModel& m, double wall_z, const std::string& file) {
+  bool wall = false, sym_x = false, sym_y = false;
+  int line = m.solid_line;
+  for (const SpcSet& spc : m.spcs) {
+    const auto it = m.node_sets.find(spc.sid);
+    if (it == m.node_sets.end())
+      throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
+                       fmt::format("node set {} is not defined", spc.sid));
+    bool at_wall = true, x0 = true, y0 = true;
+    for (long long n : it->second) {
+      const auto node = m.nodes.find(n);
+      if (node == m.nodes.end())
+        throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
+                         fmt::format("node {} of set {} is not defined", n, spc.sid));
+      at_wall = at_wall && node->second.z == wall_z;
+      x0 = x0 && node->second.x == 0.0;
+      y0 = y0 && node->second.y == 0.0;
+    }
+    using D = std::array<long long, 6>;
+    if (at_wall && spc.dof == D{0, 0, 1, 0, 0, 0}) {
+      wall = true, line = spc.line;
+    } else if (x0 && spc.dof == D{1, 0, 0, 0, 0, 0}) {
+      sym_x = true;
+    } else if (y0 && spc.dof == D{0, 1, 0, 0, 0, 0}) {
+      sym_y = true;
+    } else {
+      m.notes.push_back(fmt::format("line {}: *BOUNDARY_SPC_SET on set {} ignored: neither the "
+                                    "wall (DOFZ on the grid's bottom face) nor a mirror plane",
+                                    spc.line, spc.sid));
+    }
+  }
+  if (!wall)
+    throw InputError(file, m.solid_line, "*BOUNDARY_SPC_SET",
+                     "no shells and no wall: a deck without a shell target is Wilbeck's rigid "
+                     "plate, DOFZ fixed on the ALE nodes of the grid's bottom face");
+  if (sym_y && !sym_x)
+    throw InputError(file, line, "*BOUNDARY_SPC_SET",
+                     "a y = 0 mirror plane without x = 0: SoftImpact's half model keeps x >= 0");
+  m.entries["target.kind"] = {quoted("rigid_plate"), line, "*BOUNDARY_SPC_SET wall"};
+  m.entries["euler.symmetry"] = {quoted(sym_x ? (sym_y ? "quarter" : "half") : "none"), line,
+                                 "*BOUNDARY_SPC_SET mirror planes"};
+}
+
 } // namespace si::keyword::detail

@@ -47,8 +47,8 @@ TEST_P(ShippedRoundTrip, ImportOfTheExportIsTheCase) {
 
 INSTANTIATE_TEST_SUITE_P(Coarse, ShippedRoundTrip,
                          ::testing::Values("plate_154_coarse", "plate_springs_154_coarse",
-                                           "halfring_center_134_coarse",
-                                           "halfring_side_130_coarse"));
+                                           "halfring_center_134_coarse", "halfring_side_130_coarse",
+                                           "wilbeck_117_coarse", "wilbeck_117"));
 
 // Values no card holds exactly (more digits than 10 columns), a quarter model with its mirror
 // planes, friction springs along x, y, z and the Gruneisen EOS.
@@ -182,6 +182,30 @@ TEST(KeywordRoundTrip, WithoutTheSiCardsTheCardsAndMeshesGiveTheModel) {
               1e-6 * c.projectile.resolved.eos.polynomial.c[1]);
   EXPECT_EQ(d.coupling.stiffness_factor, c.coupling.stiffness_factor);
   EXPECT_EQ(d.name, c.name);
+  EXPECT_TRUE(r.notes.empty()) << joined(r.notes);
+}
+
+// Wilbeck's rigid plate without the $SI cards: the wall and the mirror planes from the ALE
+// constraints, the grid from the lattice (the nose raised to one cell, as the driver does).
+TEST(KeywordRoundTrip, ARigidPlateDeckWithoutSiCardsGivesTheWallCase) {
+  const Case c = shipped_case("wilbeck_117_coarse");
+  std::string deck;
+  const std::string full = export_deck(c);
+  std::size_t a = 0;
+  while (a < full.size()) {
+    const auto b = full.find('\n', a);
+    const std::string line = full.substr(a, b - a);
+    if (line.rfind("$SI", 0) != 0) deck += line + "\n";
+    a = b + 1;
+  }
+  EXPECT_EQ(deck.find("*ELEMENT_SHELL"), std::string::npos);
+  const ImportResult r = import_deck(deck, "wall.k", ".");
+  EXPECT_EQ(r.c.target.kind, TargetKind::rigid_plate);
+  EXPECT_EQ(r.c.euler.symmetry, c.euler.symmetry);
+  EXPECT_EQ(driver::make_rigid_plate_model(r.c).grid.cells,
+            driver::make_rigid_plate_model(c).grid.cells);
+  EXPECT_EQ(r.c.projectile.velocity_m_s, c.projectile.velocity_m_s);
+  EXPECT_EQ(r.c.projectile.standoff_m, c.projectile.standoff_m);
   EXPECT_TRUE(r.notes.empty()) << joined(r.notes);
 }
 

@@ -117,6 +117,21 @@ TEST(KeywordSyntax, EveryCardIsFixedFormatInItsColumns) {
   }
 }
 
+TEST(KeywordSyntax, TheRigidPlateDeckIsTheGridWithItsWall) {
+  const auto kws = check_deck(export_deck(test::shipped_case("wilbeck_117_coarse")));
+  std::map<std::string, std::size_t> cards;
+  for (const auto& [kw, n] : kws) cards[kw] += n;
+  EXPECT_EQ(cards.count("ELEMENT_SHELL"), 0u);
+  EXPECT_EQ(cards.count("CONSTRAINED_LAGRANGE_IN_SOLID_TITLE"), 0u);
+  EXPECT_EQ(cards["INITIAL_VOLUME_FRACTION_GEOMETRY"], 3u);
+  EXPECT_EQ(cards["MAT_NULL_TITLE"], 2u);
+  EXPECT_GT(cards["ELEMENT_SOLID"], 0u);
+  // The wall, and the two mirror planes of the quarter model: three constrained node sets.
+  std::size_t spc = 0;
+  for (const auto& [kw, n] : kws) spc += kw == "BOUNDARY_SPC_SET";
+  EXPECT_EQ(spc, 3u);
+}
+
 TEST(KeywordSyntax, TheCheckCatchesMisplacedFields) {
   EXPECT_EQ(check_fields("         1    1538.6", std::vector<int>(8, 10)), "");
   EXPECT_NE(check_fields("        1     1538.6", std::vector<int>(8, 10)), ""); // not justified
