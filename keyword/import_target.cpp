@@ -22,24 +22,38 @@ struct Supports {
   int line = 0;
 };
 
+/// Where the nodes of a constrained set lie: all on x = 0, all on y = 0, all at z = `z`, all
+/// in `within` (when given). InputError for an undefined set or node.
+struct SetPlace {
+  bool x0 = true, y0 = true, at_z = true, within = true;
+};
+
+SetPlace place_of(const DeckModel& m, const SpcSet& spc, const std::string& file, double z,
+                  const std::set<long long>* within) {
+  const auto it = m.node_sets.find(spc.sid);
+  if (it == m.node_sets.end())
+    throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
+                     fmt::format("node set {} is not defined", spc.sid));
+  SetPlace p;
+  for (long long n : it->second) {
+    const auto node = m.nodes.find(n);
+    if (node == m.nodes.end())
+      throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
+                       fmt::format("node {} of set {} is not defined", n, spc.sid));
+    p.x0 = p.x0 && node->second.x == 0.0;
+    p.y0 = p.y0 && node->second.y == 0.0;
+    p.at_z = p.at_z && node->second.z == z;
+    p.within = p.within && (!within || within->count(n));
+  }
+  return p;
+}
+
 Supports read_supports(DeckModel& m, const std::set<long long>& shell_nodes,
                        const std::string& file) {
   Supports s;
   for (const SpcSet& spc : m.spcs) {
-    const auto it = m.node_sets.find(spc.sid);
-    if (it == m.node_sets.end())
-      throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
-                       fmt::format("node set {} is not defined", spc.sid));
-    bool on_shell = true, all_x0 = true, all_y0 = true;
-    for (long long n : it->second) {
-      const auto node = m.nodes.find(n);
-      if (node == m.nodes.end())
-        throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
-                         fmt::format("node {} of set {} is not defined", n, spc.sid));
-      on_shell = on_shell && shell_nodes.count(n);
-      all_x0 = all_x0 && node->second.x == 0.0;
-      all_y0 = all_y0 && node->second.y == 0.0;
-    }
+    const SetPlace at = place_of(m, spc, file, 0.0, &shell_nodes);
+    const bool on_shell = at.within, all_x0 = at.x0, all_y0 = at.y0;
     using D = std::array<long long, 6>;
     const bool any = std::any_of(spc.dof.begin(), spc.dof.end(), [](long long d) { return d; });
     if (!any) continue;
@@ -165,20 +179,8 @@ void derive_rigid_wall(DeckModel& m, double wall_z, const std::string& file) {
   bool wall = false, sym_x = false, sym_y = false;
   int line = m.solid_line;
   for (const SpcSet& spc : m.spcs) {
-    const auto it = m.node_sets.find(spc.sid);
-    if (it == m.node_sets.end())
-      throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
-                       fmt::format("node set {} is not defined", spc.sid));
-    bool at_wall = true, x0 = true, y0 = true;
-    for (long long n : it->second) {
-      const auto node = m.nodes.find(n);
-      if (node == m.nodes.end())
-        throw InputError(file, spc.line, "*BOUNDARY_SPC_SET NSID",
-                         fmt::format("node {} of set {} is not defined", n, spc.sid));
-      at_wall = at_wall && node->second.z == wall_z;
-      x0 = x0 && node->second.x == 0.0;
-      y0 = y0 && node->second.y == 0.0;
-    }
+    const SetPlace at = place_of(m, spc, file, wall_z, nullptr);
+    const bool at_wall = at.at_z, x0 = at.x0, y0 = at.y0;
     using D = std::array<long long, 6>;
     if (at_wall && spc.dof == D{0, 0, 1, 0, 0, 0}) {
       wall = true, line = spc.line;
