@@ -102,6 +102,7 @@ ThresholdProbe probe_from_record(const nlohmann::json& j) {
   p.end_reason = j.value("end_reason", std::string());
   p.run_time_s = num("run_time_s");
   p.folder = j.value("folder", std::string());
+  p.reused = j.value("reused", false);
   return p;
 }
 
@@ -223,6 +224,7 @@ struct Search {
       if (it != reuse.end()) {
         got[i] = it->second, got[i].reused = true;
         obs.on_log(LogLevel::info, fmt::format("threshold probe at {:.3f} m/s: reused", vs[i]));
+        if (opt.on_probe) opt.on_probe(got[i]);
         continue;
       }
       todo.push_back(vs[i]), folders.push_back(dir / probe_folder_name(vs[i])), slot.push_back(i);
@@ -246,6 +248,7 @@ struct Search {
                              100 * p.mass_through_fraction, p.residual_velocity_m_s,
                              p.end_time_s * 1e3, p.end_reason));
       files.write(r, "running", {});
+      if (opt.on_probe) opt.on_probe(p);
     };
     if (!todo.empty()) {
       for (double v : todo)
@@ -298,6 +301,7 @@ struct Search {
     r.not_penetrated_m_s = lo, r.penetrated_m_s = hi;
     r.threshold_m_s = 0.5 * (lo + hi);
     r.converged = hi - lo <= tol;
+    if (opt.on_bracket) opt.on_bracket(lo, hi);
   }
 
   const ThresholdProbe& probe_at(double v) const {
@@ -351,6 +355,31 @@ std::vector<double> round_velocities(double lo, double hi, double tol, int jobs)
   std::vector<double> v;
   for (int k = 1; k <= n; ++k) v.push_back(lo + w * k / (n + 1));
   return v;
+}
+
+ThresholdResult read_search(const fs::path& dir) {
+  const fs::path file = dir / "threshold.json";
+  if (!fs::is_regular_file(file))
+    throw InputError(file.string(), 0, "", "no threshold.json: not a threshold search folder");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(io::read_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), 0, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("probes") || !j["probes"].is_array())
+    throw InputError(file.string(), 0, "probes", "not a threshold search record");
+  ThresholdResult r;
+  for (const auto& pj : j["probes"]) r.probes.push_back(probe_from_record(pj));
+  if (j.contains("bracket")) {
+    r.not_penetrated_m_s = j["bracket"].value("not_penetrated_m_s", 0.0);
+    r.penetrated_m_s = j["bracket"].value("penetrated_m_s", 0.0);
+    r.threshold_m_s = j.value("threshold_m_s", 0.5 * (r.not_penetrated_m_s + r.penetrated_m_s));
+  }
+  r.converged = j.value("converged", false);
+  r.rounds = j.value("rounds", 0);
+  r.cancelled = j.value("status", std::string()) == "cancelled";
+  return r;
 }
 
 ThresholdProbe probe_from_summary_json(const fs::path& summary_json) {

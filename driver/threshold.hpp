@@ -51,6 +51,11 @@ struct ThresholdResult {
 struct ThresholdOptions {
   int jobs = 1;        ///< probes run at once; each round splits the bracket into jobs + 1 parts
   bool resume = false; ///< reuse the finished probes of out_dir (threshold.json, v_*/summary.json)
+  /// Called on the search's thread as each probe is recorded (run now or reused), and with the
+  /// bracket (no penetration, penetration) whenever it narrows: the app's study panel fills its
+  /// table and plot from these as the files are rewritten. Empty: not called.
+  std::function<void(const ThresholdProbe&)> on_probe;
+  std::function<void(double not_penetrated_m_s, double penetrated_m_s)> on_bracket;
 };
 
 /// Runs one probe at `velocity_m_s` in `folder` (created by the caller's convention: the probe
@@ -98,6 +103,11 @@ ThresholdResult find_threshold(double v_lo, double v_hi, double tolerance_m_s,
 /// The probe as the search records it, from a run's summary.json (nullopt-like: completed =
 /// false when the status is not "completed").
 ThresholdProbe probe_from_summary_json(const std::filesystem::path& summary_json);
+
+/// A search folder's threshold.json read back (finished, cancelled or still running): the probes
+/// in the order run, the bracket, rounds, converged and cancelled (status "cancelled"). Throws
+/// si::InputError naming the file when it is missing or not a search record.
+ThresholdResult read_search(const std::filesystem::path& dir);
 
 /// The case a probe at `v` runs: base with projectile.velocity_m_s = v, end rule "momentum"
 /// unless `keep_end_rule`, name base.name + "_" + probe_folder_name(v).

@@ -11,8 +11,10 @@
 #include "studio/run_controller.hpp"
 #include "studio/run_folder.hpp"
 #include "studio/synthetic_run.hpp"
+#include "studio/threshold_panel.hpp"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QLabel>
@@ -23,6 +25,7 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
@@ -49,6 +52,15 @@ QString describe_element(const RenderView& view, int element) {
                 .arg(f.unit == "1" ? QString() : QString::fromStdString(f.unit));
   }
   return text;
+}
+
+/// The `softimpact` CLI for a study's process farm: beside the app (installed), in the build
+/// tree (gui/studio -> cli), or on PATH; empty when none.
+std::filesystem::path find_cli() {
+  const std::filesystem::path here = QCoreApplication::applicationDirPath().toStdString();
+  for (const auto& p : {here / "softimpact", here / "../../cli/softimpact"})
+    if (std::filesystem::is_regular_file(p)) return std::filesystem::weakly_canonical(p);
+  return QStandardPaths::findExecutable("softimpact").toStdString();
 }
 
 QString format_seconds(double s) {
@@ -113,6 +125,8 @@ MainWindow::MainWindow(QWidget* parent)
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
 
+  build_study_dock();
+
   // Status bar: progress, then the picked element.
   progress_ = new QProgressBar(this);
   progress_->setObjectName("runProgress");
@@ -155,6 +169,21 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::build_study_dock() {
+  // Right, hidden until used: the threshold study.
+  auto* study_dock = new QDockWidget(tr("Threshold study"), this);
+  study_dock->setObjectName("thresholdDock");
+  threshold_ = new ThresholdPanel(study_dock);
+  threshold_->set_cli_executable(find_cli());
+  study_dock->setWidget(threshold_);
+  addDockWidget(Qt::RightDockWidgetArea, study_dock);
+  study_dock->hide();
+  connect(threshold_, &ThresholdPanel::start_requested, this, [this] { start_threshold(); });
+  connect(threshold_, &ThresholdPanel::log, this, &MainWindow::log_message);
+  connect(threshold_, &ThresholdPanel::probe_activated, this,
+          [this](const QString& dir) { open_result(dir); });
+}
+
 void MainWindow::build_menus() {
   auto* tb = addToolBar(tr("Main"));
   tb->setObjectName("mainToolBar");
@@ -175,6 +204,10 @@ void MainWindow::build_menus() {
   auto* pause = make("actionPause", tr("&Pause"));
   auto* cancel = make("actionCancel", tr("&Cancel"));
   auto* preview = make("actionPreview", tr("Pre&view case"));
+  auto* study = make("actionThreshold", tr("&Threshold study..."));
+  connect(study, &QAction::triggered, this, [this] {
+    if (auto* dock = findChild<QDockWidget*>("thresholdDock")) dock->show(), dock->raise();
+  });
   auto* synthetic = make("actionSyntheticRun", tr("&Synthetic demo run (no solver)"));
   synthetic->setCheckable(true);
   auto* quit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
@@ -213,12 +246,14 @@ void MainWindow::build_menus() {
   run_menu->setObjectName("menuRun");
   for (auto* a : {preview, run, pause, cancel}) run_menu->addAction(a);
   run_menu->addSeparator();
+  run_menu->addAction(study);
+  run_menu->addSeparator();
   run_menu->addAction(synthetic);
   for (auto* a : {open_case, save_case, open_result, compare}) tb->addAction(a);
   tb->addSeparator();
   tb->addAction(preview);
   tb->addSeparator();
-  for (auto* a : {run, pause, cancel}) tb->addAction(a);
+  for (auto* a : {run, pause, cancel, study}) tb->addAction(a);
   tb->addSeparator();
   for (auto* a : {png, csv}) tb->addAction(a);
 }
@@ -294,15 +329,28 @@ bool MainWindow::save_case(const QString& path) {
   }
 }
 
-bool MainWindow::start_run() {
-  if (controller_->running()) return false;
+std::optional<si::Case> MainWindow::startable_case() {
+  if (controller_->running() || threshold_->running()) return std::nullopt;
   QString message;
   if (!form_->validate(message)) {
     form_message_->setText(message);
     log_message(static_cast<int>(si::LogLevel::error), tr("not started: %1").arg(message));
-    return false;
+    return std::nullopt;
   }
-  const si::Case c = form_->to_case();
+  return form_->to_case();
+}
+
+bool MainWindow::start_threshold() {
+  const auto c = startable_case();
+  if (!c) return false;
+  if (auto* dock = findChild<QDockWidget*>("thresholdDock")) dock->show();
+  return threshold_->start(*c, runs_root_ / (c->name + "_threshold"));
+}
+
+bool MainWindow::start_run() {
+  const auto startable = startable_case();
+  if (!startable) return false;
+  const si::Case& c = *startable;
   run_dir_ = c.output.directory.empty() ? runs_root_ / c.name
                                         : std::filesystem::absolute(c.output.directory);
   run_name_ = QString::fromStdString(c.name);
@@ -388,7 +436,7 @@ void MainWindow::on_finished(bool ok, bool cancelled, const QString& error) {
 }
 
 bool MainWindow::open_result(const QString& dir) {
-  if (controller_->running()) return false;
+  if (controller_->running()) return false; // a study may run: its probes open while it goes on
   try {
     RunFolder r = load_run_folder(dir.toStdString());
     // The form shows the run's resolved case, so "Run" repeats it.

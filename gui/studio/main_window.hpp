@@ -2,6 +2,7 @@
 // The SoftImpact Studio window: case panel (left), results view and plots (centre), log (bottom),
 // progress in the status bar. Every operation is a public method that the action classes of
 // reactions.hpp call, so tests drive the app without clicks or dialogs.
+#include "core/case.hpp"
 #include "core/history.hpp"
 #include "core/run.hpp"
 
@@ -25,6 +26,7 @@ class ResultsPanel;
 class PlotPanel;
 class RunController;
 class Reaction;
+class ThresholdPanel;
 
 enum class PromptKind { open_file, save_file, open_directory };
 /// Asks the user for a path ("" = cancelled). Tests replace the file dialogs with a function.
@@ -40,6 +42,7 @@ public:
   ResultsPanel* results() const { return results_; }
   PlotPanel* plots() const { return plots_; }
   RunController* controller() const { return controller_; }
+  ThresholdPanel* threshold_panel() const { return threshold_; }
   QPlainTextEdit* log_pane() const { return log_; }
   QProgressBar* progress_bar() const { return progress_; }
   QLabel* progress_label() const { return progress_label_; }
@@ -64,6 +67,9 @@ public:
   /// .gif movie, with a progress dialog (objectName "animationProgress") that can cancel.
   bool export_animation(const QString& path, int width = 800, int height = 600);
   QProgressDialog* animation_progress() const { return animation_progress_; }
+  /// Starts the threshold study panel's search of the form's case (validated as for Run) into
+  /// <runs>/<case>_threshold, the CLI's default folder; false while a run or search is going.
+  bool start_threshold();
   /// Shows the meshed target and the projectile of the form's case (t = 0, nothing run).
   bool preview_case();
   /// true: runs use the synthetic run (demo, no solver); false: si::driver::run_case.
@@ -79,6 +85,9 @@ signals:
 
 private:
   void build_menus();
+  void build_study_dock();
+  /// The form's case when nothing runs and it validates (the message shown otherwise).
+  std::optional<si::Case> startable_case();
   void add_recent(const QString& path);
   void log_message(int level, const QString& text);
   void on_progress(const si::Progress& p);
@@ -89,6 +98,7 @@ private:
   ResultsPanel* results_;
   PlotPanel* plots_;
   RunController* controller_;
+  ThresholdPanel* threshold_;
   QPlainTextEdit* log_;
   QProgressBar* progress_;
   QLabel* progress_label_;

@@ -99,6 +99,47 @@ TEST(Threshold, BisectionHalvesAndKeepsTheInvariant) {
   EXPECT_DOUBLE_EQ(j["bracket"]["penetrated_m_s"].get<double>(), r.penetrated_m_s);
 }
 
+TEST(Threshold, ReportsEachProbeAndEachNarrowedBracketToTheOptionsHooks) {
+  // The app's study panel fills its live table and bracket plot from these two hooks.
+  const fs::path dir = fresh_dir("hooks");
+  FakeProbe fake(151.7, dir);
+  RunObserver obs;
+  ThresholdOptions o;
+  std::vector<double> seen;
+  std::vector<std::pair<double, double>> brackets;
+  std::vector<std::size_t> json_rows_when_told;
+  o.on_probe = [&](const ThresholdProbe& p) {
+    seen.push_back(p.velocity_m_s);
+    EXPECT_EQ(p.penetrated, p.velocity_m_s >= fake.v_star);
+    // Told after the files have the probe: a table filled from the hook matches threshold.json.
+    json_rows_when_told.push_back(
+        nlohmann::json::parse(io::read_file(dir / "threshold.json"))["probes"].size());
+  };
+  o.on_bracket = [&](double lo, double hi) { brackets.emplace_back(lo, hi); };
+  const auto r = find_threshold(
+      90, 200, 5, dir, obs, [&](double v, const fs::path& f) { return fake(v, f); }, "fake", o);
+  ASSERT_EQ(seen, fake.calls);
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(json_rows_when_told[i], i + 1);
+  // One bracket after the ends, then one per probe, each inside the one before.
+  ASSERT_EQ(brackets.size(), fake.calls.size() - 1);
+  EXPECT_EQ(brackets.front(), std::make_pair(90.0, 200.0));
+  for (std::size_t i = 1; i < brackets.size(); ++i) {
+    EXPECT_GE(brackets[i].first, brackets[i - 1].first);
+    EXPECT_LE(brackets[i].second, brackets[i - 1].second);
+    EXPECT_LT(brackets[i].second - brackets[i].first,
+              brackets[i - 1].second - brackets[i - 1].first);
+  }
+  EXPECT_EQ(brackets.back(), std::make_pair(r.not_penetrated_m_s, r.penetrated_m_s));
+  // A resumed search reports the reused probes too.
+  seen.clear();
+  o.resume = true;
+  FakeProbe again(151.7, dir);
+  (void)find_threshold(
+      90, 200, 5, dir, obs, [&](double v, const fs::path& f) { return again(v, f); }, "fake", o);
+  EXPECT_TRUE(again.calls.empty());
+  EXPECT_EQ(seen, fake.calls);
+}
+
 TEST(Threshold, ToleranceWiderThanTheBracketNeedsOnlyTheEnds) {
   const fs::path dir = fresh_dir("wide");
   FakeProbe fake(120, dir);
