@@ -18,6 +18,20 @@ namespace si::render {
 
 enum class View { iso, front, back, section };
 
+/// A clip plane (ParaView's Clip): the shell and the gelatin on the side the normal points to
+/// stay, the rest is cut away.
+struct ClipPlane {
+  std::array<double, 3> origin{0, 0, 0}; ///< m
+  std::array<double, 3> normal{1, 0, 0};
+};
+
+/// What lies under a pixel of the view.
+struct PickResult {
+  int element = -1;                 ///< shell element (0-based, the `element_id` of the frame)
+  int node = -1;                    ///< the element's corner node nearest the picked point
+  std::array<double, 3> position{}; ///< the picked point on the drawn (deformed) shell, m
+};
+
 struct SceneOptions {
   std::string field = "damage_mean"; ///< shell cell or point field; "" = plain surface
   int component = -1;                ///< -1 = magnitude (vectors) or the scalar itself
@@ -46,6 +60,10 @@ struct SceneOptions {
   /// Keep the camera of the frame set before (same view): the frames of a movie or strip share
   /// one camera instead of each fitting its own bounds.
   bool keep_camera = false;
+  std::optional<ClipPlane> clip; ///< cuts the shell, the gelatin and the section's face
+  /// A probe line drawn over the scene (plot over line), end points in m; it does not move the
+  /// camera.
+  std::optional<std::array<std::array<double, 3>, 2>> probe_line;
 };
 
 /// RGBA8 pixels, top row first.
@@ -72,6 +90,13 @@ public:
   Image render();
   /// Shell element under pixel (x, y) (top-left origin), if any.
   std::optional<int> pick_element(int x, int y);
+  /// Element under pixel (x, y) and its corner node nearest the hit, if any.
+  std::optional<PickResult> pick(int x, int y);
+  /// The point under pixel (x, y) on the section plane (section view) or, in the other views, on
+  /// the plane through the camera's focal point facing the camera (a line drawn on screen).
+  std::array<double, 3> world_point(int x, int y);
+  /// Pixel (x, y; top-left origin) where world point `p` is drawn.
+  std::array<double, 2> project(const std::array<double, 3>& p);
   /// Pixel box of the colour bar (with its labels): x0, y0, x1, y1, top-left origin.
   std::array<int, 4> colour_bar_box() const;
   /// Value range of the colour map and bar (min, max); nullopt when no fringe is drawn.

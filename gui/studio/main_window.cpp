@@ -153,9 +153,12 @@ MainWindow::MainWindow(QWidget* parent)
     if (paused) progress_label_->setText(progress_label_->text() + tr("  (paused)"));
   });
   connect(results_, &ResultsPanel::time_changed, plots_, &PlotPanel::set_cursor_time);
-  connect(results_->view(), &RenderView::element_picked, this, [this](int e) {
-    pick_label_->setText(describe_element(*results_->view(), e));
-    results_->set_history_target(si::io::Entity::element, e);
+  connect(results_->view(), &RenderView::element_picked, this,
+          [this](int e) { pick_label_->setText(describe_element(*results_->view(), e)); });
+  connect(results_, &ResultsPanel::line_ready, plots_, &PlotPanel::set_line_profile);
+  connect(results_, &ResultsPanel::line_failed, this, [this](const QString& why) {
+    log_message(static_cast<int>(si::LogLevel::error), tr("line: %1").arg(why));
+    statusBar()->showMessage(tr("line: %1").arg(why), 8000);
   });
   connect(results_, &ResultsPanel::history_ready, plots_, &PlotPanel::set_field_history);
   connect(results_, &ResultsPanel::history_failed, this, [this](const QString& why) {

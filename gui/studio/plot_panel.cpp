@@ -71,10 +71,14 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     }
   }
   make_chart(kHistory, tr("Element history"), "chartHistory", "", "1");
+  make_chart(kLine, tr("Along the line"), "chartLine", "", "1");
+  charts_[kLine].x_unit = "m";
+  charts_[kLine].x_quantity = tr("arc length");
   for (auto& c : charts_) layout->addWidget(c.view);
   layout->addStretch(1);
   clear();
   reset_chart(charts_[kHistory]);
+  reset_chart(charts_[kLine]);
 }
 
 void PlotPanel::make_chart(int i, const QString& title, const QString& name,
@@ -167,6 +171,7 @@ void PlotPanel::clear() {
 
 void PlotPanel::clear_field_history() {
   reset_chart(charts_[kHistory]);
+  reset_chart(charts_[kLine]);
 }
 
 void PlotPanel::rescale(Chart& c) {
@@ -180,7 +185,7 @@ void PlotPanel::rescale(Chart& c) {
       x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
       y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
     }
-  c.ax = si::render::nice_axis(x0 * 1e-3, any ? x1 * 1e-3 : 1e-3, "s", 7);
+  c.ax = si::render::nice_axis(x0 * 1e-3, any ? x1 * 1e-3 : 1e-3, c.x_unit, 7);
   c.ay = si::render::nice_axis(y0 * c.shown, any ? y1 * c.shown : 1.0, c.shown_unit);
   const double fx = 1e-3 * c.ax.scale.factor, fy = c.shown * c.ay.scale.factor;
   for (auto& [s, pts] : c.data) {
@@ -198,7 +203,8 @@ void PlotPanel::rescale(Chart& c) {
     a->setLabelFormat(QString("%.%1f").arg(n.decimals));
     a->setTitleText(title);
   };
-  set(c.x, c.ax, QString::fromStdString(si::render::axis_title("time", c.ax.scale.unit)));
+  set(c.x, c.ax,
+      QString::fromStdString(si::render::axis_title(c.x_quantity.toStdString(), c.ax.scale.unit)));
   set(c.y, c.ay,
       QString::fromStdString(si::render::axis_title(c.quantity.toStdString(), c.ay.scale.unit)));
   update_cursor(c);
@@ -252,6 +258,21 @@ void PlotPanel::set_field_history(const si::io::FieldHistory& h) {
   add_series(c, name, name, std::move(pts), false);
   // One point per frame: the markers show where the data are.
   c.data.back().first->setPointsVisible(true);
+  rescale(c);
+}
+
+void PlotPanel::set_line_profile(const si::io::LineProfile& p, double time_s) {
+  auto& c = charts_[kLine];
+  reset_chart(c);
+  c.quantity = QString::fromStdString(p.column);
+  c.unit = c.shown_unit = p.unit;
+  const QString name = tr("%1 along the line, t = %2 ms")
+                           .arg(QString::fromStdString(p.column))
+                           .arg(time_s * 1e3, 0, 'f', 3);
+  QList<QPointF> pts;
+  for (std::size_t i = 0; i < p.arc_m.size(); ++i)
+    if (p.valid[i]) pts.append({p.arc_m[i] * 1e3, p.value[i]});
+  add_series(c, "line: " + QString::fromStdString(p.column), name, std::move(pts), false);
   rescale(c);
 }
 
@@ -311,6 +332,7 @@ void PlotPanel::add_history(const si::History& h, const QString& label) {
 }
 
 void PlotPanel::update_cursor(Chart& c) {
+  if (c.x_unit != "s") return; // no time axis
   const double x = cursor_s_ * c.ax.scale.factor;
   c.cursor->replace(QList<QPointF>{{x, c.ay.lo()}, {x, c.ay.hi()}});
 }

@@ -6,6 +6,7 @@
 // Each chart exports to PNG, SVG and CSV (context menu, or export_chart).
 #include "core/history.hpp"
 #include "io/results/field_history.hpp"
+#include "io/results/field_line.hpp"
 #include "render/plot_axes.hpp"
 
 #include <QImage>
@@ -40,7 +41,11 @@ public:
   /// the one shown before; run histories (set_history) leave it alone. Series name:
   /// "element 17: damage_mean" (the column name: damage_mean, displacement_z, ...).
   void set_field_history(const si::io::FieldHistory& h);
-  void clear_field_history();
+  void clear_field_history(); ///< and the line profile
+  /// Shows a field along a probe line (arc length in mm on x) in its own chart "chartLine",
+  /// replacing the one before; samples outside the grid are left out. Series name:
+  /// "pressure along the line, t = 0.300 ms".
+  void set_line_profile(const si::io::LineProfile& p, double time_s);
   /// Points of a series: x in ms, y in the column's own (SI) unit, whatever the axis shows.
   QList<QPointF> series_data(const QString& name) const;
   void set_cursor_time(double time_s);
@@ -76,10 +81,13 @@ private:
     std::string shown_unit; ///< unit after `shown` ("%"), else `unit`
     std::vector<std::pair<QLineSeries*, QList<QPointF>>> data; ///< x ms, y stored unit
     si::render::NiceAxis ax, ay;
+    std::string x_unit = "s"; ///< stored x: ms of time, or mm of arc length ("m")
+    QString x_quantity = "time";
   };
   static constexpr int kEnergy0 = 2;                                    ///< first energy chart
   static constexpr int kHistory = kEnergy0 + si::render::kEnergyCharts; ///< element/node history
-  static constexpr int kCharts = kHistory + 1;
+  static constexpr int kLine = kHistory + 1; ///< a field along a probe line
+  static constexpr int kCharts = kLine + 1;
   static constexpr int kChartWidth = 460; ///< minimum, px: the plot and its side legend
   void make_chart(int i, const QString& title, const QString& name, const QString& quantity,
                   const std::string& unit);

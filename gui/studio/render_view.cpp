@@ -94,6 +94,23 @@ std::optional<int> RenderView::pick(int x, int y) {
   return renderer().pick_element(static_cast<int>(x * dpr), static_cast<int>(y * dpr));
 }
 
+std::optional<si::render::PickResult> RenderView::pick_at(int x, int y) {
+  if (!frame_) return std::nullopt;
+  const double dpr = devicePixelRatioF();
+  return renderer().pick(static_cast<int>(x * dpr), static_cast<int>(y * dpr));
+}
+
+std::array<double, 3> RenderView::world_point(int x, int y) {
+  const double dpr = devicePixelRatioF();
+  return renderer().world_point(static_cast<int>(x * dpr), static_cast<int>(y * dpr));
+}
+
+QPointF RenderView::project(const std::array<double, 3>& p) {
+  const auto d = renderer().project(p);
+  const double dpr = devicePixelRatioF();
+  return {d[0] / dpr, d[1] / dpr};
+}
+
 void RenderView::rotate_by(double azimuth_deg, double elevation_deg) {
   if (!frame_) return;
   renderer().rotate(azimuth_deg, elevation_deg);
@@ -142,7 +159,7 @@ void RenderView::mouseMoveEvent(QMouseEvent* e) {
   const QPoint d = pos - last_;
   last_ = pos;
   if ((pos - press_).manhattanLength() > 3) dragged_ = true;
-  if (!dragged_) return;
+  if (!dragged_ || (line_mode_ && button_ == Qt::LeftButton)) return;
   // 0.4 degree per pixel: a drag across a 640-pixel view turns the model about a full half turn.
   if (button_ == Qt::LeftButton)
     rotate_by(-0.4 * d.x(), 0.4 * d.y());
@@ -151,9 +168,14 @@ void RenderView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void RenderView::mouseReleaseEvent(QMouseEvent* e) {
-  if (!dragged_ && button_ == Qt::LeftButton) {
-    if (const auto el = pick(e->position().toPoint().x(), e->position().toPoint().y()))
-      emit element_picked(*el);
+  const QPoint at = e->position().toPoint();
+  if (line_mode_ && dragged_ && button_ == Qt::LeftButton && frame_) {
+    emit line_drawn(world_point(press_.x(), press_.y()), world_point(at.x(), at.y()));
+  } else if (!dragged_ && button_ == Qt::LeftButton) {
+    if (const auto r = pick_at(at.x(), at.y())) {
+      emit element_picked(r->element);
+      emit picked(*r);
+    }
   }
   button_ = Qt::NoButton;
 }

@@ -37,6 +37,16 @@ public:
   std::optional<std::array<double, 6>> shell_bounds() const;
   /// Element under widget pixel (x, y), if any.
   std::optional<int> pick(int x, int y);
+  /// Element and nearest node under widget pixel (x, y), if any.
+  std::optional<si::render::PickResult> pick_at(int x, int y);
+  /// World point under widget pixel (x, y): on the section plane in the section view, else on
+  /// the plane through the focal point facing the camera.
+  std::array<double, 3> world_point(int x, int y);
+  /// Widget pixel where world point `p` is drawn.
+  QPointF project(const std::array<double, 3>& p);
+  /// Line mode: a left drag draws a probe line (line_drawn) instead of rotating.
+  void set_line_mode(bool on) { line_mode_ = on; }
+  bool line_mode() const { return line_mode_; }
 
   // Camera moves, as the mouse does them (public so tests and scripts can drive the view).
   void rotate_by(double azimuth_deg, double elevation_deg);
@@ -47,6 +57,9 @@ public:
 
 signals:
   void element_picked(int element);
+  void picked(si::render::PickResult result);
+  /// A line drawn in line mode, end points in m (on the plane world_point uses).
+  void line_drawn(std::array<double, 3> from, std::array<double, 3> to);
   void rendered();
 
 protected:
@@ -69,6 +82,7 @@ private:
   QPoint press_, last_;
   Qt::MouseButton button_ = Qt::NoButton;
   bool dragged_ = false;
+  bool line_mode_ = false;
 };
 
 } // namespace si::studio

@@ -186,6 +186,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
 
   top->addLayout(post_row(this, range_auto_, range_min_, range_max_, deform_));
   top->addLayout(history_row(this, history_kind_, history_id_, history_plot_));
+  top->addLayout(probe_row());
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->setObjectName("viewSplitter");
@@ -230,6 +231,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
     });
   connect(history_kind_, &QComboBox::currentIndexChanged, this, [this] { update_history_limit(); });
   connect(history_plot_, &QPushButton::clicked, this, [this] { plot_history(); });
+  connect_probes();
 }
 
 void ResultsPanel::on_range_auto(bool automatic) {
@@ -355,6 +357,7 @@ void ResultsPanel::refresh_fringes() {
   const int i = fringe_->findText(keep);
   fringe_->setCurrentIndex(i >= 0 ? i : (fringes_.size() > 1 ? 1 : 0));
   update_history_limit();
+  refresh_line_fields();
 }
 
 bool ResultsPanel::select_fringe(const std::string& field, int component) {
@@ -402,6 +405,15 @@ si::render::SceneOptions ResultsPanel::scene_options() const {
   if (!range_auto_->isChecked() && range_min_->value() < range_max_->value())
     o.range = std::make_pair(range_min_->value(), range_max_->value());
   o.deform_scale = deform_->value();
+  if (clip_on_->isChecked()) {
+    si::render::ClipPlane c;
+    const int axis = clip_axis_->currentIndex();
+    c.origin[static_cast<std::size_t>(axis)] = clip_pos_->value() * 1e-3;
+    c.normal = {0, 0, 0};
+    c.normal[static_cast<std::size_t>(axis)] = clip_flip_->isChecked() ? -1.0 : 1.0;
+    o.clip = c;
+  }
+  o.probe_line = line_;
   return o;
 }
 

@@ -3,10 +3,13 @@
 // choice, gelatin / eroded / view options, and one or two RenderViews side by side.
 #include "core/frame.hpp"
 #include "io/results/field_history.hpp"
+#include "io/results/field_line.hpp"
 #include "render/renderer.hpp"
 
 #include <QWidget>
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QSlider;
@@ -15,9 +18,11 @@ class QComboBox;
 class QCheckBox;
 class QDoubleSpinBox;
 class QSpinBox;
+class QHBoxLayout;
 class QPushButton;
 class QToolButton;
 class QTimer;
+class QLineEdit;
 
 namespace si::studio {
 
@@ -67,17 +72,34 @@ public:
   bool plot_history();
   /// The history row's id (the view's element pick sets it).
   void set_history_target(si::io::Entity entity, int id);
+  /// A click on the view: the history of the current fringe at the picked element (cell field)
+  /// or its nearest node (point field), plotted at once.
+  void on_pick(const si::render::PickResult& r);
+
+  using Line = std::array<std::array<double, 3>, 2>;
+  /// The probe line (m): drawn in the view, its end points in the line boxes (mm).
+  void set_line(const Line& line);
+  std::optional<Line> line() const { return line_; }
+  /// The line field (a grid cell or node field) along the probe line at the frame shown,
+  /// through si::io::sample_line (the CLI's `softimpact line`); emits line_ready or line_failed.
+  bool plot_line(int samples = 200);
 
 signals:
   void time_changed(double time_s);
   void history_ready(const si::io::FieldHistory& history);
   void history_failed(const QString& reason);
+  void line_ready(const si::io::LineProfile& profile, double time_s);
+  void line_failed(const QString& reason);
 
 private:
   void show_current();
   void refresh_fringes();
   void on_range_auto(bool automatic);
   void update_history_limit();
+  QHBoxLayout* probe_row();
+  void connect_probes();
+  void refresh_line_fields();
+  bool point_field(const std::string& name) const;
 
   std::vector<std::shared_ptr<const si::Frame>> frames_, compare_frames_;
   QString title_, compare_title_;
@@ -96,6 +118,15 @@ private:
   QComboBox* history_kind_;
   QSpinBox* history_id_;
   QPushButton* history_plot_;
+  QCheckBox* clip_on_;
+  QComboBox* clip_axis_;
+  QDoubleSpinBox* clip_pos_;
+  QCheckBox* clip_flip_;
+  QLineEdit *line_from_, *line_to_;
+  QComboBox* line_field_;
+  QToolButton* line_draw_;
+  QPushButton* line_plot_;
+  std::optional<Line> line_;
   RenderView* view_;
   RenderView* compare_view_;
   std::vector<Fringe> fringes_;

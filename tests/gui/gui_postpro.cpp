@@ -1,6 +1,6 @@
 // Post-processing in the app: fixed fringe range, deformation scale and the history of an element
 // or node, driven through the results panel's widgets on frames with known values.
-#include "../render/synthetic_frames.hpp"
+#include "known_frames.hpp"
 #include "render/colour_maps.hpp"
 #include "studio/main_window.hpp"
 #include "studio/plot_panel.hpp"
@@ -21,29 +21,8 @@ using namespace si::studio;
 
 namespace {
 
-constexpr int kFrames = 5;
-
-class Post : public ::testing::Test {
-protected:
-  void SetUp() override {
-    w = std::make_unique<MainWindow>();
-    w->resize(1280, 800);
-    w->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
-    std::vector<std::shared_ptr<const si::Frame>> frames;
-    for (int k = 0; k < kFrames; ++k)
-      frames.push_back(std::make_shared<si::Frame>(si::test::history_frame(k)));
-    w->results()->set_frames(std::move(frames), "known");
-    ASSERT_TRUE(w->results()->select_fringe("damage_mean"));
-  }
-  template <class T>
-  T* child(const char* name) {
-    auto* c = w->results()->findChild<T*>(name);
-    EXPECT_NE(c, nullptr) << name;
-    return c;
-  }
-  std::unique_ptr<MainWindow> w;
-};
+using si::studio::test::kFrames;
+using Post = si::studio::test::KnownFrames<false>;
 
 /// Pixels left of the colour bar within 14 (of 255) of the damage map's top colour.
 int top_colour_pixels(const QImage& im, int bar_x0) {
