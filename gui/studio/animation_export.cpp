@@ -9,9 +9,8 @@
 
 namespace si::studio {
 
-bool write_animation(const std::vector<std::shared_ptr<const si::Frame>>& frames,
-                     si::render::SceneOptions o, const QString& title,
-                     const std::filesystem::path& path, int width, int height,
+bool write_animation(const si::io::FrameSet& frames, si::render::SceneOptions o,
+                     const QString& title, const std::filesystem::path& path, int width, int height,
                      QProgressDialog& progress) {
   if (frames.empty()) throw std::runtime_error("nothing to animate: no frame shown");
   const int n = static_cast<int>(frames.size());
@@ -30,7 +29,7 @@ bool write_animation(const std::vector<std::shared_ptr<const si::Frame>>& frames
   if (!o.range) { // one colour range for all frames
     std::optional<std::pair<double, double>> all;
     for (int i = 0; i < n; ++i) {
-      renderer.set_frame(*frames[static_cast<std::size_t>(i)], o);
+      renderer.set_frame(*frames.at(static_cast<std::size_t>(i)), o);
       if (auto r = renderer.colour_range())
         all =
             all ? std::pair{std::min(all->first, r->first), std::max(all->second, r->second)} : *r;
@@ -40,7 +39,8 @@ bool write_animation(const std::vector<std::shared_ptr<const si::Frame>>& frames
   }
   si::render::MovieWriter movie(path, width, height);
   for (int i = 0; i < n; ++i) {
-    const auto& f = *frames[static_cast<std::size_t>(i)];
+    const auto frame = frames.at(static_cast<std::size_t>(i));
+    const auto& f = *frame;
     const QString t = QString("t = %1 ms").arg(f.time * 1e3, 0, 'f', 3);
     o.title = (title.isEmpty() ? t : title + "  " + t).toStdString();
     renderer.set_frame(f, o);

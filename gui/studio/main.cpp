@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QTimer>
 #include <cstdio>
 
@@ -42,7 +43,14 @@ int main(int argc, char** argv) {
     w.results()->findChild<QComboBox*>("viewCombo")->setCurrentIndex(v);
   }
   if (cli.isSet(case_opt) && !w.load_case(cli.value(case_opt))) return 2;
-  if (cli.isSet(open_opt) && !w.open_result(cli.value(open_opt))) return 2;
+  if (cli.isSet(open_opt)) {
+    QElapsedTimer clock;
+    clock.start();
+    if (!w.open_result(cli.value(open_opt))) return 2;
+    // The open time (index, histories, the frame shown): docs/studio.md "Lazy frames".
+    std::fprintf(stderr, "opened %s: %d frames in %.3f s\n", qPrintable(cli.value(open_opt)),
+                 w.results()->frame_count(), clock.nsecsElapsed() * 1e-9);
+  }
   const QString shot = cli.value(shot_opt);
   const bool show_time = cli.isSet(time_opt);
   const double time_ms = cli.value(time_opt).toDouble();

@@ -156,6 +156,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(results_->view(), &RenderView::element_picked, this,
           [this](int e) { pick_label_->setText(describe_element(*results_->view(), e)); });
   connect(results_, &ResultsPanel::line_ready, plots_, &PlotPanel::set_line_profile);
+  connect(results_, &ResultsPanel::frame_failed, this, [this](const QString& why) {
+    log_message(static_cast<int>(si::LogLevel::error), tr("frame: %1").arg(why));
+  });
   connect(results_, &ResultsPanel::line_failed, this, [this](const QString& why) {
     log_message(static_cast<int>(si::LogLevel::error), tr("line: %1").arg(why));
     statusBar()->showMessage(tr("line: %1").arg(why), 8000);

@@ -250,12 +250,9 @@ void ResultsPanel::on_range_auto(bool automatic) {
 
 void ResultsPanel::update_history_limit() {
   int count = 0;
-  for (const auto& f : frames_)
-    if (f && f->shell) {
-      count = static_cast<int>(history_kind_->currentIndex() == 0 ? f->shell->quads.size()
-                                                                  : f->shell->x.size());
-      break;
-    }
+  if (const auto f = reference_frame(); f && f->shell)
+    count = static_cast<int>(history_kind_->currentIndex() == 0 ? f->shell->quads.size()
+                                                                : f->shell->x.size());
   history_id_->setRange(0, std::max(0, count - 1));
   history_plot_->setEnabled(count > 0);
 }
@@ -273,11 +270,18 @@ bool ResultsPanel::plot_history() {
     emit history_failed(tr("choose a fringe field to plot its history"));
     return false;
   }
-  std::vector<const si::Frame*> frames;
-  for (const auto& f : frames_) frames.push_back(f.get());
   try {
+    // A lazy set: the history over the files, reading only the shell files (softimpact history).
+    std::vector<std::shared_ptr<const si::Frame>> held;
+    std::vector<const si::Frame*> frames;
+    if (!frames_.lazy())
+      for (std::size_t i = 0; i < frames_.size(); ++i)
+        frames.push_back(held.emplace_back(frames_.at(i)).get());
     const auto h =
-        si::io::field_history(frames, entity, history_id_->value(), o.field, o.component);
+        frames_.lazy()
+            ? si::io::field_history(*frames_.reader(), entity, history_id_->value(), o.field,
+                                    o.component)
+            : si::io::field_history(frames, entity, history_id_->value(), o.field, o.component);
     if (h.time_s.empty()) {
       emit history_failed(tr("no frame with a shell to take a history from"));
       return false;
@@ -292,8 +296,8 @@ bool ResultsPanel::plot_history() {
 
 void ResultsPanel::clear() {
   play_->setChecked(false);
-  frames_.clear();
-  compare_frames_.clear();
+  frames_ = {};
+  compare_frames_ = {};
   compare_view_->hide();
   const QSignalBlocker b(slider_);
   slider_->setRange(0, 0);
@@ -322,20 +326,21 @@ void ResultsPanel::flush() {
   show_current();
 }
 
-void ResultsPanel::set_frames(std::vector<std::shared_ptr<const si::Frame>> frames,
-                              const QString& title) {
+void ResultsPanel::set_frames(si::io::FrameSet frames, const QString& title) {
   clear();
   title_ = title;
   frames_ = std::move(frames);
+  {
+    // The slider first: a lazy set takes its fringe names from the frame shown, the last.
+    const QSignalBlocker b(slider_);
+    slider_->setRange(0, std::max(0, frame_count() - 1));
+    slider_->setValue(slider_->maximum());
+  }
   refresh_fringes();
-  const QSignalBlocker b(slider_);
-  slider_->setRange(0, std::max(0, frame_count() - 1));
-  slider_->setValue(slider_->maximum());
   show_current();
 }
 
-void ResultsPanel::set_compare_frames(std::vector<std::shared_ptr<const si::Frame>> frames,
-                                      const QString& title) {
+void ResultsPanel::set_compare_frames(si::io::FrameSet frames, const QString& title) {
   compare_frames_ = std::move(frames);
   compare_title_ = title;
   compare_view_->setVisible(!compare_frames_.empty());
@@ -347,11 +352,7 @@ void ResultsPanel::refresh_fringes() {
   const QSignalBlocker b(fringe_);
   fringe_->clear();
   fringes_.clear();
-  for (const auto& f : frames_)
-    if (f && f->shell) {
-      fringes_ = fringes_of(*f);
-      break;
-    }
+  if (const auto f = reference_frame()) fringes_ = fringes_of(*f);
   fringes_.insert(fringes_.begin(), Fringe{tr("Plain surface"), "", -1});
   for (const auto& f : fringes_) fringe_->addItem(f.label);
   const int i = fringe_->findText(keep);
@@ -379,17 +380,12 @@ void ResultsPanel::set_current_index(int index) {
 
 void ResultsPanel::set_current_time(double time_s) {
   if (frames_.empty()) return;
-  int best = 0;
-  for (int i = 1; i < frame_count(); ++i)
-    if (std::abs(frames_[static_cast<std::size_t>(i)]->time - time_s) <
-        std::abs(frames_[static_cast<std::size_t>(best)]->time - time_s))
-      best = i;
-  set_current_index(best);
+  set_current_index(static_cast<int>(frames_.nearest(time_s)));
 }
 
 double ResultsPanel::current_time() const {
   const int i = current_index();
-  return i >= 0 ? frames_[static_cast<std::size_t>(i)]->time : 0.0;
+  return i >= 0 ? frames_.time(static_cast<std::size_t>(i)) : 0.0;
 }
 
 si::render::SceneOptions ResultsPanel::scene_options() const {
@@ -421,7 +417,13 @@ void ResultsPanel::show_current() {
   render_pending_ = false;
   const int i = current_index();
   if (i < 0) return;
-  const auto& f = frames_[static_cast<std::size_t>(i)];
+  std::shared_ptr<const si::Frame> f;
+  try {
+    f = frames_.at(static_cast<std::size_t>(i));
+  } catch (const std::exception& e) {
+    emit frame_failed(QString::fromStdString(e.what())); // a damaged frame file: the log says
+    return;
+  }
   auto opt = scene_options();
   const QString t = QString("t = %1 ms").arg(f->time * 1e3, 0, 'f', 3);
   time_label_->setText(t);
@@ -431,15 +433,25 @@ void ResultsPanel::show_current() {
   view_->set_frame(f, opt);
   if (!compare_frames_.empty()) {
     // The second run at the nearest output time.
-    const auto& g = *std::min_element(
-        compare_frames_.begin(), compare_frames_.end(), [&](const auto& a, const auto& b) {
-          return std::abs(a->time - f->time) < std::abs(b->time - f->time);
-        });
+    const auto g = compare_frames_.at(compare_frames_.nearest(f->time));
     opt.title = (compare_title_ + "  ").toStdString() +
                 QString("t = %1 ms").arg(g->time * 1e3, 0, 'f', 3).toStdString();
     compare_view_->set_frame(g, opt);
   }
   emit time_changed(f->time);
+}
+
+std::shared_ptr<const si::Frame> ResultsPanel::reference_frame(bool grid) const {
+  if (frames_.empty()) return nullptr;
+  if (frames_.lazy()) {
+    const int i = current_index();
+    return frames_.at(i >= 0 && i < frame_count() ? static_cast<std::size_t>(i)
+                                                  : frames_.size() - 1);
+  }
+  for (std::size_t i = 0; i < frames_.size(); ++i)
+    if (const auto f = frames_.at(i); f && (grid ? f->grid.has_value() : f->shell.has_value()))
+      return f;
+  return nullptr;
 }
 
 } // namespace si::studio

@@ -4,6 +4,7 @@
 #include "core/frame.hpp"
 #include "io/results/field_history.hpp"
 #include "io/results/field_line.hpp"
+#include "io/results/frame_set.hpp"
 #include "render/renderer.hpp"
 
 #include <QWidget>
@@ -48,14 +49,17 @@ public:
   void add_frame(std::shared_ptr<const si::Frame> frame);
   /// Draws a frame added by add_frame now rather than when the event loop is idle.
   void flush();
-  void set_frames(std::vector<std::shared_ptr<const si::Frame>> frames, const QString& title);
+  /// Shows a run's frames: held in memory, or a lazy set read as they are shown.
+  void set_frames(si::io::FrameSet frames, const QString& title);
+  void set_frames(std::vector<std::shared_ptr<const si::Frame>> frames, const QString& title) {
+    set_frames(si::io::FrameSet(std::move(frames)), title);
+  }
   /// Second run shown beside the first at the nearest time; empty turns compare mode off.
-  void set_compare_frames(std::vector<std::shared_ptr<const si::Frame>> frames,
-                          const QString& title);
+  void set_compare_frames(si::io::FrameSet frames, const QString& title);
   void set_title(const QString& title) { title_ = title; }
 
   int frame_count() const { return static_cast<int>(frames_.size()); }
-  const std::vector<std::shared_ptr<const si::Frame>>& frames() const { return frames_; }
+  const si::io::FrameSet& frames() const { return frames_; }
   int current_index() const;
   void set_current_index(int index);
   void set_current_time(double time_s); ///< the frame nearest `time_s`
@@ -90,6 +94,7 @@ signals:
   void history_failed(const QString& reason);
   void line_ready(const si::io::LineProfile& profile, double time_s);
   void line_failed(const QString& reason);
+  void frame_failed(const QString& reason); ///< a lazy frame's file could not be read
 
 private:
   void show_current();
@@ -100,8 +105,11 @@ private:
   void connect_probes();
   void refresh_line_fields();
   bool point_field(const std::string& name) const;
+  /// A frame to take field names from: the first with a shell (or grid) when held in memory;
+  /// for a lazy set the one shown (or the last), so nothing else is read.
+  std::shared_ptr<const si::Frame> reference_frame(bool grid = false) const;
 
-  std::vector<std::shared_ptr<const si::Frame>> frames_, compare_frames_;
+  si::io::FrameSet frames_, compare_frames_;
   QString title_, compare_title_;
   QSlider* slider_;
   QLabel* time_label_;

@@ -120,25 +120,22 @@ void ResultsPanel::refresh_line_fields() {
   const QString keep = line_field_->currentText();
   const QSignalBlocker b(line_field_);
   line_field_->clear();
-  for (const auto& f : frames_)
-    if (f && f->grid) {
-      for (const auto& c : f->grid->cell_fields)
-        line_field_->addItem(QString::fromStdString(c.name));
-      for (const auto& c : f->grid->point_fields)
-        line_field_->addItem(QString::fromStdString(c.name));
-      // The default line: the impact axis through the grid, top to bottom (the CLI's example).
-      if (!line_ && line_from_->text().isEmpty()) {
-        const auto& g = *f->grid;
-        std::array<double, 3> lo{}, hi{};
-        for (std::size_t d = 0; d < 3; ++d)
-          lo[d] = g.origin[d], hi[d] = g.origin[d] + g.cells[d] * g.spacing[d];
-        const double x = lo[0] <= 0 && 0 <= hi[0] ? 0.0 : 0.5 * (lo[0] + hi[0]);
-        const double y = lo[1] <= 0 && 0 <= hi[1] ? 0.0 : 0.5 * (lo[1] + hi[1]);
-        line_from_->setText(format_mm({x, y, hi[2]}));
-        line_to_->setText(format_mm({x, y, std::max(lo[2], 0.0)}));
-      }
-      break;
+  if (const auto f = reference_frame(true); f && f->grid) {
+    for (const auto& c : f->grid->cell_fields) line_field_->addItem(QString::fromStdString(c.name));
+    for (const auto& c : f->grid->point_fields)
+      line_field_->addItem(QString::fromStdString(c.name));
+    // The default line: the impact axis through the grid, top to bottom (the CLI's example).
+    if (!line_ && line_from_->text().isEmpty()) {
+      const auto& g = *f->grid;
+      std::array<double, 3> lo{}, hi{};
+      for (std::size_t d = 0; d < 3; ++d)
+        lo[d] = g.origin[d], hi[d] = g.origin[d] + g.cells[d] * g.spacing[d];
+      const double x = lo[0] <= 0 && 0 <= hi[0] ? 0.0 : 0.5 * (lo[0] + hi[0]);
+      const double y = lo[1] <= 0 && 0 <= hi[1] ? 0.0 : 0.5 * (lo[1] + hi[1]);
+      line_from_->setText(format_mm({x, y, hi[2]}));
+      line_to_->setText(format_mm({x, y, std::max(lo[2], 0.0)}));
     }
+  }
   const int i = line_field_->findText(keep.isEmpty() ? "pressure" : keep);
   if (i >= 0) line_field_->setCurrentIndex(i);
   const bool any = line_field_->count() > 0;
@@ -156,7 +153,7 @@ void ResultsPanel::set_line(const Line& line) {
 bool ResultsPanel::plot_line(int samples) {
   const int i = current_index();
   if (i < 0 || !line_) return false;
-  const auto& f = frames_[static_cast<std::size_t>(i)];
+  const auto f = frames_.at(static_cast<std::size_t>(i));
   if (!f->grid) {
     emit line_failed(tr("this frame has no Euler grid"));
     return false;
@@ -174,12 +171,10 @@ bool ResultsPanel::plot_line(int samples) {
 }
 
 bool ResultsPanel::point_field(const std::string& name) const {
-  for (const auto& f : frames_)
-    if (f && f->shell) {
-      for (const auto& p : f->shell->point_fields)
-        if (p.name == name) return true;
-      return false;
-    }
+  const auto f = reference_frame();
+  if (!f || !f->shell) return false;
+  for (const auto& p : f->shell->point_fields)
+    if (p.name == name) return true;
   return false;
 }
 

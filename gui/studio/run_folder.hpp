@@ -2,6 +2,7 @@
 // An existing result folder (results.pvd, histories.csv, case.toml) loaded for the results view.
 #include "core/frame.hpp"
 #include "core/history.hpp"
+#include "io/results/frame_set.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -12,12 +13,14 @@ namespace si::studio {
 
 struct RunFolder {
   std::filesystem::path directory;
-  std::string name; ///< case name from case.toml, else the folder name
-  std::vector<std::shared_ptr<const si::Frame>> frames;
+  std::string name;                   ///< case name from case.toml, else the folder name
+  si::io::FrameSet frames;            ///< lazy: read from the folder as they are shown
   std::optional<si::History> history; ///< absent when histories.csv is missing
 };
 
-/// Loads every frame listed in results.pvd and histories.csv. Throws si::InputError when the
+/// Reads histories.csv and the frame index of results.pvd (no frame file: they are read when
+/// shown, the last few cached). Every listed frame file must exist, and the last frame is read
+/// (si::InputError otherwise). Throws si::InputError when the
 /// folder has neither.
 RunFolder load_run_folder(const std::filesystem::path& dir);
 /// histories.csv of `dir`, if present and readable.

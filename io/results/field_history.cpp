@@ -1,13 +1,9 @@
 #include "io/results/field_history.hpp"
 
 #include "core/error.hpp"
-#include "io/results/vtk_frame.hpp"
 
 #include <cmath>
 #include <fmt/core.h>
-#include <vtkNew.h>
-#include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridReader.h>
 
 namespace si::io {
 namespace {
@@ -38,21 +34,6 @@ const FieldArray& find_field(const ShellFrame& s, Entity entity, const std::stri
                    fmt::format("no {} field '{}' (available: {})",
                                entity == Entity::element ? "element (cell)" : "node (point)", field,
                                names.empty() ? "none" : names));
-}
-
-/// The shell part of a frame alone (ResultReader::load also reads the far larger Euler grid).
-ShellFrame read_shell(const std::filesystem::path& path) {
-  vtkNew<vtkXMLUnstructuredGridReader> r;
-  const bool readable =
-      std::filesystem::is_regular_file(path) && r->CanReadFile(path.string().c_str());
-  if (readable) {
-    r->SetFileName(path.string().c_str());
-    r->Update();
-  }
-  if (!readable || r->GetErrorCode() != 0 || !r->GetOutput())
-    throw InputError(path.string(), 0, "",
-                     "shell frame listed in results.pvd is missing or not a readable .vtu");
-  return shell_from_vtk(r->GetOutput());
 }
 
 FieldHistory start(Entity entity, long long id, const std::string& field, int component) {
@@ -121,10 +102,10 @@ FieldHistory field_history(const std::vector<const Frame*>& frames, Entity entit
 FieldHistory field_history(const ResultReader& reader, Entity entity, long long id,
                            const std::string& field, int component) {
   FieldHistory h = start(entity, id, field, component);
-  for (const FrameEntry& e : reader.frames()) {
+  for (std::size_t i = 0; i < reader.frames().size(); ++i) {
+    const FrameEntry& e = reader.frames()[i];
     if (e.shell_file.empty()) continue;
-    const auto path = reader.directory() / e.shell_file;
-    append(h, read_shell(path), e.time_s, path.string());
+    append(h, reader.load_shell(i), e.time_s, (reader.directory() / e.shell_file).string());
   }
   if (h.time_s.empty())
     throw InputError((reader.directory() / "results.pvd").string(), 0, "",

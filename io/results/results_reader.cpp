@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <toml++/toml.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -22,6 +23,18 @@ namespace fs = std::filesystem;
 namespace si::io {
 namespace {
 
+/// Counts the errors a VTK reader reports: a truncated file reads "successfully" with arrays
+/// missing, and only says so through ErrorEvent.
+class ErrorCounter : public vtkCommand {
+public:
+  static ErrorCounter* New() { return new ErrorCounter; }
+  void Execute(vtkObject*, unsigned long, void* data) override {
+    if (++errors == 1 && data) first = static_cast<const char*>(data);
+  }
+  int errors = 0;
+  std::string first;
+};
+
 template <class Reader>
 vtkSmartPointer<Reader> read_xml(const fs::path& path) {
   if (!fs::is_regular_file(path))
@@ -29,10 +42,19 @@ vtkSmartPointer<Reader> read_xml(const fs::path& path) {
   auto r = vtkSmartPointer<Reader>::New();
   if (!r->CanReadFile(path.string().c_str()))
     throw InputError(path.string(), 0, "", "not a readable VTK XML file");
+  vtkNew<ErrorCounter> errors;
+  r->AddObserver(vtkCommand::ErrorEvent, errors);
   r->SetFileName(path.string().c_str());
   r->Update();
   if (r->GetErrorCode() != 0 || !r->GetOutput())
     throw InputError(path.string(), 0, "", "VTK XML reader failed");
+  if (errors->errors > 0) {
+    // VTK's message ends with a newline and names the reader's address: keep its gist.
+    std::string why = errors->first;
+    if (const auto colon = why.find("): "); colon != std::string::npos) why = why.substr(colon + 3);
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    throw InputError(path.string(), 0, "", "damaged VTK XML file: " + why);
+  }
   return r;
 }
 
@@ -104,6 +126,13 @@ Frame ResultReader::load(std::size_t index) const {
     read_time(r->GetOutput(), f);
   }
   return f;
+}
+
+ShellFrame ResultReader::load_shell(std::size_t index) const {
+  if (index >= frames_.size()) (void)load(index); // the out-of-range error
+  if (frames_[index].shell_file.empty()) return {};
+  return shell_from_vtk(
+      read_xml<vtkXMLUnstructuredGridReader>(dir_ / frames_[index].shell_file)->GetOutput());
 }
 
 RunInfo read_run_info(const fs::path& run_dir) {

@@ -29,6 +29,9 @@ public:
   std::size_t nearest(double time_s) const;
   /// Loads frame `index` (time, cycle, shell and grid). Throws si::InputError on a bad file.
   Frame load(std::size_t index) const;
+  /// The shell part of frame `index` alone (the Euler grid is far larger); an empty ShellFrame
+  /// when the frame has none. Throws as load() does.
+  ShellFrame load_shell(std::size_t index) const;
 
 private:
   std::filesystem::path dir_;
