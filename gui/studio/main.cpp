@@ -1,7 +1,9 @@
 // softimpact-studio: the desktop app. Options make it scriptable (screenshots, demos):
 //   softimpact-studio [--case FILE] [--open RUN_DIR] [--run] [--screenshot PNG] [--synthetic]
+//                     [--threshold FROM,TO,TOL [--jobs N]]
 #include "studio/main_window.hpp"
 #include "studio/results_panel.hpp"
+#include "studio/threshold_panel.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -31,7 +33,13 @@ int main(int argc, char** argv) {
                                     "ms");
   const QCommandLineOption view_opt("view", "View: iso, front, back or section.", "view");
   const QCommandLineOption synth_opt("synthetic", "Use the synthetic run instead of the solver.");
-  cli.addOptions({case_opt, open_opt, run_opt, shot_opt, time_opt, view_opt, synth_opt});
+  const QCommandLineOption study_opt("threshold",
+                                     "Start a threshold study of the case: FROM,TO,TOL in m/s "
+                                     "(with --screenshot: after it ends).",
+                                     "from,to,tol");
+  const QCommandLineOption jobs_opt("jobs", "Probes at once for --threshold.", "n");
+  cli.addOptions(
+      {case_opt, open_opt, run_opt, shot_opt, time_opt, view_opt, synth_opt, study_opt, jobs_opt});
   cli.process(app);
 
   si::studio::MainWindow w;
@@ -61,7 +69,23 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s %s\n", ok ? "wrote" : "could not write", qPrintable(shot));
     QApplication::exit(ok ? 0 : 1);
   };
-  if (cli.isSet(run_opt)) {
+  if (cli.isSet(study_opt)) {
+    const QStringList v = cli.value(study_opt).split(',');
+    if (v.size() != 3) return 2;
+    auto* panel = w.threshold_panel();
+    panel->set_bracket(v[0].toDouble(), v[1].toDouble(), v[2].toDouble());
+    if (cli.isSet(jobs_opt)) panel->set_jobs(cli.value(jobs_opt).toInt());
+    if (!shot.isEmpty())
+      QObject::connect(panel, &si::studio::ThresholdPanel::finished, &w, [&](bool ok, bool) {
+        if (ok)
+          QTimer::singleShot(100, &w, save_and_quit);
+        else
+          QApplication::exit(1);
+      });
+    QTimer::singleShot(0, &w, [&w] {
+      if (!w.start_threshold()) QApplication::exit(2);
+    });
+  } else if (cli.isSet(run_opt)) {
     if (!shot.isEmpty())
       QObject::connect(&w, &si::studio::MainWindow::run_done, &w, [&](bool ok, bool) {
         // After the actions have followed the end of the run.

@@ -152,6 +152,15 @@ MainWindow::MainWindow(QWidget* parent)
   connect(controller_, &RunController::paused_changed, this, [this](bool paused) {
     if (paused) progress_label_->setText(progress_label_->text() + tr("  (paused)"));
   });
+  connect_results();
+  build_menus();
+  resize(1500, 950);
+}
+
+MainWindow::~MainWindow() = default;
+
+/// The results view's picks, histories, lines and errors into the plots, status bar and log.
+void MainWindow::connect_results() {
   connect(results_, &ResultsPanel::time_changed, plots_, &PlotPanel::set_cursor_time);
   connect(results_->view(), &RenderView::element_picked, this,
           [this](int e) { pick_label_->setText(describe_element(*results_->view(), e)); });
@@ -168,12 +177,7 @@ MainWindow::MainWindow(QWidget* parent)
     log_message(static_cast<int>(si::LogLevel::error), tr("history: %1").arg(why));
     statusBar()->showMessage(tr("history: %1").arg(why), 8000);
   });
-
-  build_menus();
-  resize(1500, 950);
 }
-
-MainWindow::~MainWindow() = default;
 
 void MainWindow::build_study_dock() {
   // Right, hidden until used: the threshold study.

@@ -86,6 +86,7 @@ signals:
 private:
   void build_menus();
   void build_study_dock();
+  void connect_results();
   /// The form's case when nothing runs and it validates (the message shown otherwise).
   std::optional<si::Case> startable_case();
   void add_recent(const QString& path);
