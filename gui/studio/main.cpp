@@ -76,11 +76,15 @@ int main(int argc, char** argv) {
     panel->set_bracket(v[0].toDouble(), v[1].toDouble(), v[2].toDouble());
     if (cli.isSet(jobs_opt)) panel->set_jobs(cli.value(jobs_opt).toInt());
     if (!shot.isEmpty())
-      QObject::connect(panel, &si::studio::ThresholdPanel::finished, &w, [&](bool ok, bool) {
-        if (ok)
-          QTimer::singleShot(100, &w, save_and_quit);
-        else
-          QApplication::exit(1);
+      QObject::connect(panel, &si::studio::ThresholdPanel::finished, &w, [&, panel](bool ok, bool) {
+        if (!ok) return QApplication::exit(1);
+        // The picture shows the slowest probe that penetrated, opened as a click on its row.
+        for (int row = 0; row < static_cast<int>(panel->probes().size()); ++row)
+          if (!panel->brackets().empty() &&
+              panel->probes()[static_cast<std::size_t>(row)].velocity_m_s ==
+                  panel->brackets().back().hi_m_s)
+            w.open_result(QString::fromStdString(panel->probe_folder(row).string()));
+        QTimer::singleShot(100, &w, save_and_quit);
       });
     QTimer::singleShot(0, &w, [&w] {
       if (!w.start_threshold()) QApplication::exit(2);

@@ -1,5 +1,6 @@
 #include "studio/threshold_panel.hpp"
 
+#include "render/plot_axes.hpp"
 #include "studio/run_controller.hpp"
 
 #include <QChart>
@@ -45,6 +46,7 @@ enum Column { kSpeed, kVerdict, kEroded, kResidual, kPeak, kMean, kRunTime, kCol
 
 ThresholdPanel::ThresholdPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("thresholdPanel");
+  setMinimumWidth(560); // the table's seven columns and the plot's legend, uncut
   auto* top = new QVBoxLayout(this);
   top->setContentsMargins(4, 4, 4, 4);
 
@@ -125,21 +127,21 @@ void ThresholdPanel::build_chart(QVBoxLayout* top) {
   ay_ = new QValueAxis(chart_);
   ax_->setTitleText(tr("probes run"));
   ax_->setLabelFormat("%d");
-  ay_->setTitleText(tr("velocity [m/s]"));
+  ay_->setTitleText(tr("V [m/s]"));
   chart_->addAxis(ax_, Qt::AlignBottom);
   chart_->addAxis(ay_, Qt::AlignLeft);
   lo_series_ = new QLineSeries();
-  lo_series_->setName(tr("no penetration (lower end)"));
+  lo_series_->setName(tr("held end"));
   lo_series_->setPen(QPen(QColor(40, 90, 200), 2));
   hi_series_ = new QLineSeries();
-  hi_series_->setName(tr("penetration (upper end)"));
+  hi_series_->setName(tr("penetrated end"));
   hi_series_->setPen(QPen(QColor(200, 40, 40), 2));
   held_ = new QScatterSeries();
-  held_->setName(tr("probe held"));
+  held_->setName(tr("held"));
   held_->setColor(QColor(40, 90, 200));
   held_->setMarkerSize(9);
   through_ = new QScatterSeries();
-  through_->setName(tr("probe penetrated"));
+  through_->setName(tr("penetrated"));
   through_->setColor(QColor(200, 40, 40));
   through_->setMarkerSize(9);
   for (auto* s : std::initializer_list<QXYSeries*>{lo_series_, hi_series_, held_, through_}) {
@@ -150,7 +152,7 @@ void ThresholdPanel::build_chart(QVBoxLayout* top) {
   chart_view_ = new QChartView(chart_, this);
   chart_view_->setObjectName("thresholdBracket");
   chart_view_->setRenderHint(QPainter::Antialiasing);
-  chart_view_->setMinimumHeight(240);
+  chart_view_->setMinimumHeight(280);
   top->addWidget(chart_view_, 1);
 }
 
@@ -363,11 +365,22 @@ void ThresholdPanel::redraw_plot() {
   hi_series_->replace(hi);
   held_->replace(held);
   through_->replace(through);
+  // Round ticks (si::render::nice_axis, as the other charts): whole probes, velocities in m/s.
   const int n = std::max<int>(2, static_cast<int>(probes_.size()));
-  ax_->setRange(0.5, n + 0.5);
-  ax_->setTickCount(std::min(n, 10) + 1);
+  ax_->setTickType(QValueAxis::TicksFixed);
+  ax_->setRange(0, n + 1);
+  ax_->setTickAnchor(0);
+  ax_->setTickInterval(n > 10 ? 5 : 1);
+  ax_->setTickType(QValueAxis::TicksDynamic);
   const double pad = 0.05 * std::max(1.0, vmax - vmin);
-  ay_->setRange(vmin - pad, vmax + pad);
+  auto ny = si::render::nice_axis(vmin - pad, vmax + pad, "m/s", 6);
+  if (ny.scale.factor != 1.0) ny = si::render::nice_axis(vmin - pad, vmax + pad, "", 6); // no km/s
+  ay_->setTickType(QValueAxis::TicksFixed);
+  ay_->setRange(ny.lo(), ny.hi());
+  ay_->setTickAnchor(ny.ticks.empty() ? ny.lo() : ny.ticks.front());
+  ay_->setTickInterval(ny.step);
+  ay_->setLabelFormat(QString("%.%1f").arg(ny.decimals));
+  ay_->setTickType(QValueAxis::TicksDynamic);
 }
 
 bool ThresholdPanel::open_search(const std::filesystem::path& dir) {
