@@ -18,6 +18,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTest>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -141,6 +142,17 @@ TEST_F(Study, ACoarseSearchFillsTheTableAndDrawsTheBracketNarrowing) {
   const QImage plot = panel->bracket_view()->grab().toImage();
   EXPECT_GT(pixels_near(plot, QColor(200, 40, 40)), 60);
   EXPECT_GT(pixels_near(plot, QColor(40, 90, 200)), 60);
+  // The finished search read back into a fresh panel: the same rows and bracket steps.
+  ThresholdPanel reopened;
+  ASSERT_TRUE(reopened.open_search(dir));
+  ASSERT_EQ(reopened.table()->rowCount(), 3);
+  for (int i = 0; i < 3; ++i)
+    for (int col = 0; col < 6; ++col)
+      EXPECT_EQ(reopened.table()->item(i, col)->text().toStdString(), text(i, col));
+  ASSERT_EQ(reopened.brackets().size(), panel->brackets().size());
+  EXPECT_EQ(reopened.brackets().back().lo_m_s, panel->brackets().back().lo_m_s);
+  EXPECT_EQ(reopened.brackets().back().hi_m_s, panel->brackets().back().hi_m_s);
+  EXPECT_FALSE(reopened.open_search(root)); // no threshold.json there
   // A click on the 260 m/s probe opens its result in the viewer.
   const QRect cell = panel->table()->visualItemRect(panel->table()->item(1, 0));
   QTest::mouseClick(panel->table()->viewport(), Qt::LeftButton, {}, cell.center());
@@ -188,4 +200,34 @@ TEST_F(Study, CancelKeepsTheFinishedProbesForResumeAndTheCli) {
   for (int i = 0; i < 2; ++i) EXPECT_EQ(text(i, 6), "reused");
   EXPECT_EQ(text(0, 1), "held*");
   EXPECT_EQ(text(1, 1), "penetrated*");
+}
+
+TEST_F(Study, TwoJobsRunTheProbesAsCliProcesses) {
+  open("farm");
+  panel->set_cli_executable(SI_CLI_EXE);
+  panel->set_jobs(2);
+  panel->set_bracket(100, 260, 90);
+  click_start();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return done; }, 240000));
+  ASSERT_TRUE(ok_);
+  const fs::path dir = root / "study_plate_threshold";
+  const auto r = si::driver::read_search(dir);
+  ASSERT_EQ(r.probes.size(), 3u);
+  ASSERT_EQ(panel->table()->rowCount(), 3);
+  std::vector<std::string> speeds;
+  for (int i = 0; i < 3; ++i) {
+    speeds.push_back(text(i, 0));
+    // Rows come in the order the probes finish; threshold.json lists a round by velocity.
+    const auto p = std::find_if(r.probes.begin(), r.probes.end(), [&](const auto& q) {
+      return QString::number(q.velocity_m_s, 'f', 2).toStdString() == text(i, 0);
+    });
+    ASSERT_NE(p, r.probes.end());
+    EXPECT_EQ(text(i, 1), p->penetrated ? "penetrated" : "held");
+    EXPECT_EQ(text(i, 2), std::to_string(p->eroded_elements));
+    // Each probe was a `softimpact run` child: its output is in the probe's log.txt.
+    EXPECT_TRUE(fs::is_regular_file(panel->probe_folder(i) / "log.txt")) << panel->probe_folder(i);
+  }
+  std::sort(speeds.begin(), speeds.end());
+  EXPECT_EQ(speeds, (std::vector<std::string>{"100.00", "180.00", "260.00"}));
+  EXPECT_EQ(r.rounds, 2);
 }
