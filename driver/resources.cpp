@@ -110,7 +110,11 @@ ResourceEstimate estimate_resources(const Case& c) {
   const double t_end = momentum && c.projectile.velocity_m_s > 0
                            ? kEndMaxTransits * c.projectile.length_m / c.projectile.velocity_m_s
                            : c.run.end_time_s;
-  const double dt = coupled && e.dt_shell_s > 0 ? e.dt_shell_s : e.dt_euler_s;
+  double dt = coupled && e.dt_shell_s > 0 ? e.dt_shell_s : e.dt_euler_s;
+  // Multi-rate: a cycle is one Euler step of whole shell steps (CoupledStepper's plan).
+  if (coupled && c.run.multi_rate && e.dt_shell_s > 0 && e.dt_euler_s > e.dt_shell_s)
+    dt = e.dt_shell_s * std::max(1.0, std::min<double>(std::max(1, c.run.multi_rate_max_ratio),
+                                                       std::floor(e.dt_euler_s / e.dt_shell_s)));
   if (dt > 0) {
     e.cycles = std::ceil(t_end / dt);
     const double euler_steps = coupled ? std::max(1.0, std::ceil(dt / e.dt_euler_s)) : 1.0;

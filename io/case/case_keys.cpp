@@ -110,6 +110,16 @@ constexpr CaseKey kKeys[] = {
    .help = "wall-clock seconds between checkpoints (restart files, softimpact run --restart); 0 = "
            "none",
    .comment = "s of wall time between checkpoints, 0 = none"},
+  {.section = "run", .key = "multi_rate", .unit = "-", .field = SI_FIELD(run.multi_rate),
+   .label = "Multi-rate stepping",
+   .help = "coupled runs: the Euler grid takes its own stable step and the shells sub-cycle "
+           "inside it (docs/coupling.md); false = one common step, the smaller",
+   .comment = "coupled: Euler at its own step, shells sub-cycle (docs/coupling.md)"},
+  {.section = "run", .key = "multi_rate_max_ratio", .unit = "-",
+   .field = SI_FIELD(run.multi_rate_max_ratio), .range = kAtLeastOne,
+   .label = "Shell steps per Euler step, at most",
+   .help = "multi-rate: at most this many shell steps per Euler step (1 = single rate)",
+   .comment = "multi-rate: shell steps per Euler step, at most, >= 1"},
 
   {.section = "projectile", .key = "length_m", .unit = "m", .field = SI_FIELD(projectile.length_m),
    .range = kPositive, .label = "Length", .help = "gelatin cylinder length",

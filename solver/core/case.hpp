@@ -98,6 +98,10 @@ struct RunConfig {
   EndRule end_rule = EndRule::fixed;
   /// > 0: write a checkpoint (restart file) every this many seconds of wall time; 0 = none.
   double checkpoint_interval_s = 0;
+  /// Coupled runs: the Euler grid at its own stable step, the shells sub-cycling inside it
+  /// (docs/coupling.md, "Multi-rate cycle"); false = one common step, the smaller.
+  bool multi_rate = false;
+  int multi_rate_max_ratio = 16; ///< at most this many shell steps per Euler step, >= 1
   bool operator==(const RunConfig&) const = default;
 };
 

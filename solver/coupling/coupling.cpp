@@ -151,13 +151,13 @@ PenaltyCoupling::PenaltyCoupling(const shell::ShellSolver& shell, const euler::E
 }
 
 void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver& shell, double dt,
-                             double lag_s) {
+                             double lag_s, double cap_dt) {
   const GridSpec& g = euler.grid();
   const int nx = g.cells[0], ny = g.cells[1], nz = g.cells[2];
   const double inv_h = 1.0 / h_, v0 = euler.cell_volume();
   const auto vf = euler.volume(opt_.fluid_material);
   const auto nmass = euler.node_mass();
-  const double thr = opt_.vf_threshold;
+  const double thr = opt_.vf_threshold, dtc = cap_dt > 0 ? cap_dt : dt; // dtc: the cap's step
   // Nodes this light are zeroed by the Euler solver (round-off debris): they get no impulse.
   const double light = 1e-8 * rho0_ * v0;
 
@@ -229,7 +229,7 @@ void PenaltyCoupling::couple(euler::EulerSolver& euler, const shell::ShellSolver
     const double A = parea_[p];
     const double nc = std::max(1.0, h_ * h_ / A); // points per cell face
     double k = k0_ * A;
-    if (dt > 0) k = std::min(k, opt_.stability_factor * M / (dt * dt * nc));
+    if (dtc > 0) k = std::min(k, opt_.stability_factor * M / (dtc * dtc * nc));
     const double cdamp = 2.0 * opt_.damping_ratio * std::sqrt(k * M / nc);
     const double F = k * st_.pd[p] + cdamp * rate;
     if (!(F > 0)) continue;                                            // no adhesion
@@ -335,17 +335,37 @@ CoupledStepper::CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& sh
     throw InputError("", 0, "coupling", "Euler and shell must start at the same time");
 }
 
-double CoupledStepper::next_dt() const {
+double CoupledStepper::shell_dt() const {
   return opt_.shell_dt_fixed_s > 0 ? opt_.shell_dt_fixed_s : shell_.stable_dt();
 }
 
-void CoupledStepper::step(double dt_limit) {
+double CoupledStepper::next_dt() const {
+  return opt_.max_ratio > 1 ? plan(std::numeric_limits<double>::infinity()).span : shell_dt();
+}
+
+CoupledStepper::Plan CoupledStepper::plan(double dt_limit) const {
+  const double sdt = shell_dt(), edt = euler_.next_dt();
+  Plan p;
+  if (opt_.max_ratio <= 1 || !(edt > sdt) || !(dt_limit > sdt)) {
+    p.span = p.sub = std::min(sdt, dt_limit); // the single-rate cycle
+    return p;
+  }
+  // Whole shell steps inside the Euler's stable step: the shell (and the penalty, whose
+  // stability cap depends on the step it is evaluated at) steps exactly as in single rate.
+  const int n = static_cast<int>(std::min<double>(opt_.max_ratio, std::floor(edt / sdt)));
+  p.span = std::min(n * sdt, dt_limit);
+  p.n = std::max(1, static_cast<int>(std::ceil(p.span / sdt * (1 - 1e-12))));
+  p.sub = std::min(p.span / p.n, sdt); // never above the shell's step: it takes `sub` exactly
+  if (p.n == 1) p.span = p.sub = std::min(sdt, dt_limit); // the single-rate cycle
+  return p;
+}
+
+double CoupledStepper::shell_step(double dt_limit) {
   const std::size_t nn = shell_.num_nodes();
   const shell::ShellState& ss = shell_.state();
   vbx_.assign(ss.vx().begin(), ss.vx().end());
   vby_.assign(ss.vy().begin(), ss.vy().end());
   vbz_.assign(ss.vz().begin(), ss.vz().end());
-  const double t0 = shell_.time();
   // The shell takes the impulse handed over at the end of the last cycle. A shorter step than the
   // one it was handed over for (a retry) applies it over that shorter interval (docs/coupling.md).
   const double dts = shell_.step(dt_limit);
@@ -354,8 +374,13 @@ void CoupledStepper::step(double dt_limit) {
   const auto reaction = ss.reactions();
   for (std::size_t n = 0; n < nn; ++n)
     for (int k = 0; k < 3; ++k) support_impulse_[k] += reaction[3 * n + k] * dta;
-  (void)t0;
   shell_dt_prev_ = dts;
+  return dts;
+}
+
+template <class NextDt>
+void CoupledStepper::single_rate_cycle(double dt_limit, NextDt next_shell_dt) {
+  const double dts = shell_step(dt_limit);
 
   // Euler over the same interval: equal sub-steps no larger than its stable step.
   const double ts = shell_.time();
@@ -376,11 +401,60 @@ void CoupledStepper::step(double dt_limit) {
   }
   // Re-align the clocks (round-off of the sub-step sums).
   euler_.set_time(ts);
-  const double dt_next = opt_.shell_dt_fixed_s > 0 ? opt_.shell_dt_fixed_s : shell_.stable_dt();
-  coupling_.hand_over(shell_, 0.5 * (dts + dt_next));
+  coupling_.hand_over(shell_, 0.5 * (dts + next_shell_dt()));
   for (int k = 0; k < 3; ++k) force_[k] = imp[k] / dts;
+  sub_forces_.assign(1, force_);
   last_dt_ = dts;
+  last_substeps_ = 1;
   ++cycle_;
+}
+
+void CoupledStepper::multi_rate_cycle(const Plan& p) {
+  // The gelatin stands still on the grid over the sub-steps (its state is that of the Euler
+  // time t0) while each sub-step's kicks go to its nodes at once: the penalty acts between the
+  // shell and a fluid mass that answers, at the shell's step, as in the single-rate cycle.
+  // The coupling points are looked up with the shell taken back to t0 along its velocity, where
+  // they are in the gelatin frozen at t0 (the two move together in contact); the relative
+  // motion since t0 is in the integrated penetration. Each sub-step's impulse goes to the
+  // shell's next sub-step (hand-over): the exchange stays exact. The penalty's stability cap
+  // takes the planned sub-step all cycle long: a stiffness that jumped with the step (a short
+  // last sub-step) would pump energy into the spring (k d^2 / 2 at a held d).
+  const double t0 = euler_.time();
+  std::array<double, 3> imp{0, 0, 0};
+  double dts = 0;
+  sub_forces_.clear();
+  for (int i = 0; i < p.n; ++i) {
+    dts = shell_step(p.sub); // min(shell's stable step, sub): below sub only if it shrank
+    coupling_.couple(euler_, shell_, dts, shell_.time() - t0, p.sub);
+    const auto& f = coupling_.last_force();
+    for (int k = 0; k < 3; ++k) imp[k] += f[k] * dts;
+    sub_forces_.push_back(f);
+    // The shell takes exactly this next step, so the hand-over's dta is exact.
+    if (i + 1 < p.n) coupling_.hand_over(shell_, 0.5 * (dts + std::min(shell_dt(), p.sub)));
+  }
+  // The Euler over what the shell covered (n sub at most, within its stable step).
+  const double ts = shell_.time();
+  euler_.step(ts - t0);
+  euler_.set_time(ts); // the sum of the sub-steps, not t0 + (ts - t0) rounded
+  // The next cycle's first shell step, from the state it will start from.
+  coupling_.hand_over(shell_, 0.5 * (dts + plan(std::numeric_limits<double>::infinity()).sub));
+  for (int k = 0; k < 3; ++k) force_[k] = imp[k] / (ts - t0);
+  last_dt_ = ts - t0;
+  last_substeps_ = p.n;
+  ++cycle_;
+}
+
+void CoupledStepper::step(double dt_limit) {
+  if (opt_.max_ratio <= 1) { // single rate, as it always was
+    single_rate_cycle(dt_limit, [this] { return shell_dt(); });
+    return;
+  }
+  const Plan p = plan(dt_limit);
+  const auto next_first_sub = [this] { return plan(std::numeric_limits<double>::infinity()).sub; };
+  if (p.n <= 1)
+    single_rate_cycle(dt_limit, next_first_sub);
+  else
+    multi_rate_cycle(p);
 }
 
 void CoupledStepper::save_state(CoupledSnapshot& snap) const {
@@ -395,6 +469,7 @@ void CoupledStepper::restore_state(const CoupledSnapshot& snap) {
   coupling_.restore_state(snap.coupling);
   cycle_ = snap.cycle, last_dt_ = snap.last_dt, shell_dt_prev_ = snap.shell_dt_prev;
   force_ = snap.force, support_impulse_ = snap.support_impulse;
+  sub_forces_.assign(1, force_);
 }
 
 std::array<double, 3> CoupledStepper::momentum() const {

@@ -47,6 +47,10 @@ struct CouplingOptions {
   /// Must match ShellOptions::dt_fixed_s of the shell (> 0: the shell steps with it); the impulse
   /// handed to the shell is divided by the shell's averaged step, which depends on it.
   double shell_dt_fixed_s = 0.0;
+  /// Multi-rate stepping ([run] multi_rate, docs/coupling.md): > 1 lets the Euler grid take its
+  /// own stable step while the shells sub-cycle inside it, at most this many shell steps per
+  /// Euler step. 1 = single rate (one common step, the smaller of the two).
+  int max_ratio = 1;
 };
 
 /// Points per element edge: `requested` when > 0, else max(2, ceil(2 sqrt(mean_area) / h)) so
@@ -121,7 +125,10 @@ public:
   /// Evaluates the penalty at the Euler's current state, with the shell positions taken back by
   /// `lag_s` along its (half-step) velocities, x(t) = x - lag v. Gives the fluid the impulse
   /// F dt now (nodal velocities) and keeps the opposite impulse for the shell (hand_over).
-  void couple(euler::EulerSolver& euler, const shell::ShellSolver& shell, double dt, double lag_s);
+  /// `cap_dt` > 0: the step the stiffness cap takes instead of `dt` (multi-rate: one for the
+  /// whole cycle).
+  void couple(euler::EulerSolver& euler, const shell::ShellSolver& shell, double dt, double lag_s,
+              double cap_dt = 0);
 
   /// Puts the kept shell impulse into the shell's external nodal forces
   /// (ShellSolver::add_external_forces) for its next step, divided by that step's averaged step
@@ -171,11 +178,15 @@ private:
   CouplingState st_; ///< everything that evolves
 };
 
-/// Advances an Euler solver and a shell solver together. One cycle: shell step (taking the
-/// impulse of the previous cycle), Euler step(s) over the same interval with the coupling
-/// evaluated before each (the Euler sub-cycles only when its own step is the smaller one), then
-/// the impulse handed to the shell. Common step = min(Euler next_dt, shell stable_dt) whenever
-/// the shell's is the smaller; otherwise the Euler takes equal sub-steps of its stable size.
+/// Advances an Euler solver and a shell solver together. Single rate (max_ratio 1), one cycle:
+/// shell step (taking the impulse of the previous cycle), Euler step(s) over the same interval
+/// with the coupling evaluated before each (the Euler sub-cycles only when its own step is the
+/// smaller one), then the impulse handed to the shell. Common step = min(Euler next_dt, shell
+/// stable_dt) whenever the shell's is the smaller; otherwise the Euler takes equal sub-steps of
+/// its stable size. Multi-rate (max_ratio > 1) and the Euler's step the larger, one cycle is one
+/// Euler step of its own stable size: n equal shell sub-steps first (n = ceil(Euler dt / shell
+/// dt), at most max_ratio), each followed by couple() against the gelatin as it stands (kicks
+/// applied to its nodes at once) and the hand-over to the next sub-step, then the Euler step.
 /// The evolving state of a CoupledStepper: the shell's, the coupling's and the stepper's own
 /// (the Euler solver's is not in it: the caller saves that one).
 struct CoupledSnapshot {
@@ -202,10 +213,19 @@ public:
   CoupledStepper(euler::EulerSolver& euler, shell::ShellSolver& shell,
                  const CouplingOptions& options = {});
   /// One coupled cycle: the shell's step (its stable or fixed step, or `dt_limit` when shorter:
-  /// a refused cycle taken again), then the Euler solver over the same interval.
+  /// a refused cycle taken again), then the Euler solver over the same interval. Multi-rate: the
+  /// cycle spans the Euler's stable step (or `dt_limit` when shorter), sub-cycling the shell.
   void step(double dt_limit = std::numeric_limits<double>::infinity());
-  /// The shell step the next cycle takes when nothing limits it, s.
+  /// The span the next cycle takes when nothing limits it, s: the shell step (single rate) or the
+  /// multi-rate cycle's Euler step.
   double next_dt() const;
+  /// Shell steps the last cycle took (1 in single rate).
+  int last_substeps() const { return last_substeps_; }
+  /// Contact force on the shell over each shell step of the last cycle, N: one entry in single
+  /// rate (contact_force()), one per sub-step in a multi-rate cycle (contact_force() is their
+  /// mean). The peak force is taken over these, at the shell's step in both modes. After
+  /// restore_state: {contact_force()}.
+  std::span<const std::array<double, 3>> substep_forces() const { return sub_forces_; }
   double time() const { return shell_.time(); }
   long long cycle() const { return cycle_; }
   double last_dt() const { return last_dt_; }
@@ -227,13 +247,34 @@ public:
   void restore_state(const CoupledSnapshot& snap);
 
 private:
+  /// A cycle: `n` shell steps of `sub` over `span` (n = 1: the single-rate cycle, span = sub).
+  struct Plan {
+    int n = 1;
+    double span = 0, sub = 0;
+  };
+  /// The shell's next step when nothing limits it (fixed or stable), s.
+  double shell_dt() const;
+  /// The next cycle's plan from the current state, its span at most `dt_limit`. A pure function
+  /// of the state: the hand-over of a cycle uses the plan of the next one.
+  Plan plan(double dt_limit) const;
+  /// Shell step of at most `dt_limit`, the coupling's shell work and the supports' impulse;
+  /// returns the step taken.
+  double shell_step(double dt_limit);
+  /// The cycle of the single-rate stepper; the shell's next step (for the hand-over) is
+  /// `next_shell_dt()` after the Euler caught up.
+  template <class NextDt>
+  void single_rate_cycle(double dt_limit, NextDt next_shell_dt);
+  void multi_rate_cycle(const Plan& p);
+
   euler::EulerSolver& euler_;
   shell::ShellSolver& shell_;
   CouplingOptions opt_;
   PenaltyCoupling coupling_;
   long long cycle_ = 0;
+  int last_substeps_ = 1;
   double last_dt_ = 0, shell_dt_prev_ = 0;
   std::array<double, 3> force_{0, 0, 0}, support_impulse_{0, 0, 0};
+  std::vector<std::array<double, 3>> sub_forces_{{0, 0, 0}};
   std::vector<double> vbx_, vby_, vbz_;
 };
 

@@ -126,6 +126,26 @@ TEST(CoupledArchive, RestartFromBytesIsBitwiseWithErosionAndSprings) {
   EXPECT_EQ(difference(ahead, end_of(a)), "");
 }
 
+// Multi-rate (shells sub-cycled in the Euler step): the snapshot between cycles, an Euler step
+// boundary, is all a restart needs; the fresh rig's next cycles are bitwise the first's.
+TEST(CoupledArchive, MultiRateRestartFromBytesIsBitwise) {
+  RigParams p = eroding_on_springs();
+  p.coupling.max_ratio = 16;
+  Rig a = make_rig(p);
+  for (int i = 0; i < 400 && a.shell->eroded_count() == 0; ++i) a.stepper->step();
+  ASSERT_GT(a.shell->eroded_count(), 0u) << "the plate must erode before the save";
+  ASSERT_GT(a.stepper->last_substeps(), 1) << "the shells must sub-cycle";
+  CoupledSnapshot saved, read;
+  a.stepper->save_state(saved);
+  const euler::EulerSolver euler_saved = *a.euler;
+  read_bytes(write_bytes(saved).bytes, read);
+  Rig b = make_rig(p);
+  *b.euler = euler_saved;
+  b.stepper->restore_state(read);
+  for (int i = 0; i < 30; ++i) a.stepper->step(), b.stepper->step();
+  EXPECT_EQ(difference(end_of(a), end_of(b)), "");
+}
+
 TEST(CoupledArchive, ReaderRefusesAnotherFieldList) {
   Rig r = make_rig(eroding_on_springs());
   for (int i = 0; i < 5; ++i) r.stepper->step();

@@ -101,6 +101,28 @@ TEST(Restart, StoppedCoupledRunRestartedEndsBitwiseAsTheUninterruptedOne) {
   }
 }
 
+// Multi-rate ([run] multi_rate): a cycle is one Euler step with the shells sub-cycled inside it,
+// so a checkpoint falls on an Euler step boundary; the restarted run ends bitwise as the
+// uninterrupted one, and takes fewer cycles than single rate (the sub-cycling happened).
+TEST(Restart, StoppedMultiRateRunRestartedEndsBitwiseAsTheUninterruptedOne) {
+  Case c = tiny_coupled(1);
+  RunObserver quiet;
+  const RunResult single = run_coupled_case(c, fresh_dir("multi_rate_single"), quiet);
+  c.run.multi_rate = true;
+  const fs::path ref = fresh_dir("multi_rate_ref");
+  const RunResult r0 = run_coupled_case(c, ref, quiet);
+  ASSERT_TRUE(r0.completed);
+  ASSERT_GT(r0.summary.eroded_elements, 0);
+  EXPECT_LT(r0.cycles, single.cycles * 3 / 4) << "the shells must sub-cycle";
+  const fs::path dir = fresh_dir("multi_rate");
+  StopAfterCheckpoint stop(static_cast<int>(r0.cycles / 2), 7);
+  ASSERT_TRUE(run_coupled_case(c, dir, stop).cancelled);
+  const RunResult r2 = restart_run(dir, quiet, 2);
+  EXPECT_TRUE(r2.completed);
+  EXPECT_EQ(r2.cycles, r0.cycles);
+  expect_same_run(ref, dir, "shell_0006.vtu");
+}
+
 TEST(Restart, StoppedRigidPlateRunRestartedEndsBitwiseAsTheUninterruptedOne) {
   Case c = io::load_case(std::string(SI_SOURCE_DIR) + "/resources/cases/wilbeck_117_coarse.toml");
   c.run.threads = 1;
