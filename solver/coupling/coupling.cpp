@@ -13,6 +13,7 @@ namespace si::coupling {
 namespace {
 
 constexpr double kXi[4] = {-1, 1, 1, -1};
+constexpr double kWarmupTransits = 4; ///< multi-rate starts this many cell transits into contact
 constexpr double kEta[4] = {-1, -1, 1, 1};
 
 inline void shape(double xi, double eta, double N[4]) {
@@ -122,6 +123,7 @@ PenaltyCoupling::PenaltyCoupling(const shell::ShellSolver& shell, const euler::E
   // Bulk modulus at the reference state: K = rho0 c0^2 from the EOS.
   const euler::EosState st = euler::eos_evaluate(mat, rho0_, 0.0);
   const double K = rho0_ * st.c2;
+  c0_ = std::sqrt(st.c2);
   if (!(K > 0)) throw InputError("", 0, "coupling", "fluid has no bulk modulus at rho0");
   k0_ = opt_.stiffness_factor * K / h_; // per unit area of coupling surface
 
@@ -346,7 +348,13 @@ double CoupledStepper::next_dt() const {
 CoupledStepper::Plan CoupledStepper::plan(double dt_limit) const {
   const double sdt = shell_dt(), edt = euler_.next_dt();
   Plan p;
-  if (opt_.max_ratio <= 1 || !(edt > sdt) || !(dt_limit > sdt)) {
+  // Single rate until the first contact has lasted kWarmupTransits cell transits of the
+  // gelatin's sound: the first-contact shock crosses the first cells of a gelatin that must
+  // answer at the shell's step (frozen, it gave the first-contact force peak 4 % low on the
+  // paper plate and 10 % high on the Wilbeck steel plate).
+  const bool warm = contact_since_ >= 0 &&
+                    time() - contact_since_ >= kWarmupTransits * coupling_.cell_transit_s();
+  if (opt_.max_ratio <= 1 || !warm || !(edt > sdt) || !(dt_limit > sdt)) {
     p.span = p.sub = std::min(sdt, dt_limit); // the single-rate cycle
     return p;
   }
@@ -449,6 +457,7 @@ void CoupledStepper::step(double dt_limit) {
     single_rate_cycle(dt_limit, [this] { return shell_dt(); });
     return;
   }
+  if (contact_since_ < 0 && coupling_.active_points() > 0) contact_since_ = time();
   const Plan p = plan(dt_limit);
   const auto next_first_sub = [this] { return plan(std::numeric_limits<double>::infinity()).sub; };
   if (p.n <= 1)
@@ -462,6 +471,7 @@ void CoupledStepper::save_state(CoupledSnapshot& snap) const {
   coupling_.save_state(snap.coupling);
   snap.cycle = cycle_, snap.last_dt = last_dt_, snap.shell_dt_prev = shell_dt_prev_;
   snap.force = force_, snap.support_impulse = support_impulse_;
+  snap.contact_since_s = contact_since_;
 }
 
 void CoupledStepper::restore_state(const CoupledSnapshot& snap) {
@@ -469,6 +479,7 @@ void CoupledStepper::restore_state(const CoupledSnapshot& snap) {
   coupling_.restore_state(snap.coupling);
   cycle_ = snap.cycle, last_dt_ = snap.last_dt, shell_dt_prev_ = snap.shell_dt_prev;
   force_ = snap.force, support_impulse_ = snap.support_impulse;
+  contact_since_ = snap.contact_since_s;
   sub_forces_.assign(1, force_);
 }
 

@@ -154,6 +154,8 @@ public:
   /// Largest penetration among active points at the last call, m.
   double max_penetration() const { return st_.max_d; }
   double stiffness_N_m() const { return k0_; }
+  /// Time for the fluid's sound to cross one Euler cell (h / c0 at the reference state), s.
+  double cell_transit_s() const { return h_ / c0_; }
 
   /// Copies the evolving state into `snap` (storage reused); restore_state puts it back, so
   /// that a coupled step can be redone bitwise (with the shell and Euler states restored too).
@@ -167,7 +169,7 @@ private:
 
   CouplingOptions opt_;
   int npe_ = 2;
-  double h_ = 0, k0_ = 0, rho0_ = 0;
+  double h_ = 0, k0_ = 0, rho0_ = 0, c0_ = 0;
   // coupling points (structs of arrays)
   std::vector<std::uint32_t> pe_;  ///< element
   std::vector<double> pxi_, peta_; ///< parametric position in [-1, 1]^2
@@ -195,6 +197,7 @@ struct CoupledSnapshot {
   long long cycle = 0;
   double last_dt = 0, shell_dt_prev = 0;
   std::array<double, 3> force{0, 0, 0}, support_impulse{0, 0, 0};
+  double contact_since_s = -1; ///< multi-rate: when the first contact opened (< 0: not yet)
 };
 
 /// The fields for a checkpoint (core/archive.hpp): the shell's, the coupling's, the stepper's.
@@ -205,7 +208,8 @@ void visit_fields(Ar& ar, S& s) {
   visit_fields(ar, s.coupling);
   ar("coupled.cycle", s.cycle), ar("coupled.last_dt", s.last_dt),
       ar("coupled.shell_dt_prev", s.shell_dt_prev), ar("coupled.force", s.force),
-      ar("coupled.support_impulse", s.support_impulse);
+      ar("coupled.support_impulse", s.support_impulse),
+      ar("coupled.contact_since_s", s.contact_since_s);
 }
 
 class CoupledStepper {
@@ -275,6 +279,7 @@ private:
   double last_dt_ = 0, shell_dt_prev_ = 0;
   std::array<double, 3> force_{0, 0, 0}, support_impulse_{0, 0, 0};
   std::vector<std::array<double, 3>> sub_forces_{{0, 0, 0}};
+  double contact_since_ = -1; ///< CoupledSnapshot::contact_since_s
   std::vector<double> vbx_, vby_, vbz_;
 };
 

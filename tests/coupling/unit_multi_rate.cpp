@@ -58,7 +58,7 @@ TEST(MultiRate, MomentumIsConservedAndTheShellTakesExactlyItsImpulse) {
   const auto& T = s.stepper->coupling().totals();
   double max_err = 0, max_shell_err = 0;
   int max_sub = 0;
-  for (int c = 0; c < 60; ++c) {
+  for (int c = 0; c < 90; ++c) {
     s.stepper->step();
     max_sub = std::max(max_sub, s.stepper->last_substeps());
     const auto p = s.stepper->momentum();
@@ -86,29 +86,48 @@ TEST(MultiRate, MomentumIsConservedAndTheShellTakesExactlyItsImpulse) {
   EXPECT_LT(max_err, 1e-9);
 }
 
-TEST(MultiRate, TakesWholeShellStepsInsideTheEulersStepAndOneWhenLimited) {
+/// Steps until a cycle sub-cycles the shells; returns the time the first contact was seen.
+double until_multi_rate(Rig& s) {
+  double t_contact = -1;
+  for (int c = 0; c < 5000 && s.stepper->last_substeps() <= 1; ++c) {
+    s.stepper->step();
+    if (t_contact < 0 && s.stepper->coupling().active_points() > 0) t_contact = s.stepper->time();
+  }
+  return t_contact;
+}
+
+TEST(MultiRate, SingleRateUntilTheContactIsWarmThenWholeShellSteps) {
   Rig s = make_rig(free_steel_plate(16));
-  Rig capped = make_rig(free_steel_plate(2));
+  const double t_contact = until_multi_rate(s);
+  ASSERT_GT(s.stepper->last_substeps(), 1) << "the shells must sub-cycle";
+  ASSERT_GT(t_contact, 0);
+  // The first sub-cycled cycle starts kWarmupTransits = 4 cell transits into the contact.
+  const double warm = 4 * s.stepper->coupling().cell_transit_s();
+  const double t_start = s.stepper->time() - s.stepper->last_dt();
+  EXPECT_GE(t_start - t_contact, warm * (1 - 1e-12));
+  EXPECT_LT(t_start - t_contact, warm + 1.5 * s.shell->stable_dt());
+
   const double edt = s.euler->next_dt(), sdt = s.shell->stable_dt();
   const int n = static_cast<int>(std::floor(edt / sdt));
   ASSERT_GE(n, 3);
   EXPECT_DOUBLE_EQ(s.stepper->next_dt(), n * sdt);
   EXPECT_LE(s.stepper->next_dt(), edt);
-  EXPECT_DOUBLE_EQ(capped.stepper->next_dt(), 2 * sdt);
+  const long long shell_cycles = s.shell->state().cycle;
   s.stepper->step();
-  capped.stepper->step();
   EXPECT_EQ(s.stepper->last_substeps(), n);
-  // n shell steps (the first one's stable step may differ from the next ones' by round-off).
   EXPECT_NEAR(s.stepper->last_dt(), n * sdt, 1e-6 * sdt);
-  EXPECT_EQ(s.shell->state().cycle, n);
+  EXPECT_EQ(s.shell->state().cycle - shell_cycles, n);
   EXPECT_EQ(s.euler->time(), s.shell->time());
   EXPECT_EQ(s.stepper->substep_forces().size(), static_cast<std::size_t>(n));
-  EXPECT_EQ(capped.stepper->last_substeps(), 2);
   // A limit below the shell's step (a refused cycle taken again) gives one shell step.
   const double sdt1 = s.shell->stable_dt();
   s.stepper->step(0.5 * sdt1);
   EXPECT_EQ(s.stepper->last_substeps(), 1);
   EXPECT_DOUBLE_EQ(s.stepper->last_dt(), 0.5 * sdt1);
+  // The cap: at most multi_rate_max_ratio shell steps per Euler step.
+  Rig capped = make_rig(free_steel_plate(2));
+  until_multi_rate(capped);
+  EXPECT_EQ(capped.stepper->last_substeps(), 2);
 }
 
 TEST(MultiRate, EnergyBalanceHoldsWithTheCouplingWork) {
