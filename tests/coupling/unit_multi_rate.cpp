@@ -56,11 +56,12 @@ TEST(MultiRate, MomentumIsConservedAndTheShellTakesExactlyItsImpulse) {
   const auto p0 = s.stepper->momentum();
   const double ps0 = shell_pz(s);
   const auto& T = s.stepper->coupling().totals();
-  double max_err = 0, max_shell_err = 0;
+  double max_err = 0, max_shell_err = 0, force_impulse = 0;
   int max_sub = 0;
   for (int c = 0; c < 90; ++c) {
     s.stepper->step();
     max_sub = std::max(max_sub, s.stepper->last_substeps());
+    force_impulse += s.stepper->contact_force()[2] * s.stepper->last_dt();
     const auto p = s.stepper->momentum();
     const std::array<double, 3> d{p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]};
     max_err = std::max(max_err, norm(d) / norm(p0));
@@ -78,6 +79,8 @@ TEST(MultiRate, MomentumIsConservedAndTheShellTakesExactlyItsImpulse) {
   std::array<double, 3> sum{};
   for (int k = 0; k < 3; ++k) sum[k] = T.impulse_on_fluid_N_s[k] + T.impulse_on_shell_N_s[k];
   EXPECT_LT(norm(sum) / norm(T.impulse_on_fluid_N_s), 1e-13);
+  // ... the cycle's contact force is the mean of its sub-steps' (its impulse is theirs) ...
+  EXPECT_NEAR(force_impulse, T.impulse_on_shell_N_s[2], 1e-12 * std::abs(force_impulse));
   // ... the shell received every sub-step's impulse exactly (a hand-over divided by a step the
   // shell does not take, or one sub-step's impulse lost, shows here) ...
   EXPECT_LT(max_shell_err, 1e-14);
