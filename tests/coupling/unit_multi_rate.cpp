@@ -137,17 +137,30 @@ TEST(MultiRate, EnergyBalanceHoldsWithTheCouplingWork) {
   for (const int ratio : {1, 16}) {
     Rig s = make_rig(free_steel_plate(ratio));
     const double e0 = total_energy(s);
-    double max_err = 0;
+    // The error over the whole run, and its change over the sub-cycled cycles alone.
+    double max_err = 0, drift = 0, wf_multi = 0;
+    int multi = 0;
     while (s.stepper->time() < 2.2e-4) {
+      const double before = total_energy(s), wf0 = s.stepper->coupling().totals().work_on_fluid_J;
       s.stepper->step();
-      max_err = std::max(max_err, std::abs(total_energy(s) - e0) / e0);
+      const double e = total_energy(s);
+      max_err = std::max(max_err, std::abs(e - e0) / e0);
+      if (s.stepper->last_substeps() > 1)
+        ++multi, drift += (e - before) / e0,
+            wf_multi += s.stepper->coupling().totals().work_on_fluid_J - wf0;
     }
     const double wf = s.stepper->coupling().totals().work_on_fluid_J;
-    std::printf("ratio %d: t = %.3g s, energy error %.2e, coupling work on the fluid %.3g J of "
-                "E0 %.3g J\n",
-                ratio, s.stepper->time(), max_err, wf, e0);
+    std::printf("ratio %d: t = %.3g s, energy error %.2e; %d sub-cycled cycles, their energy "
+                "change %.2e of E0, coupling work on the fluid in them %.3g J (all %.3g J, E0 "
+                "%.3g J)\n",
+                ratio, s.stepper->time(), max_err, multi, drift, wf_multi, wf, e0);
     EXPECT_LT(wf, -0.02 * e0) << "the coupling must have worked";
     EXPECT_LT(max_err, 2e-3) << "ratio " << ratio;
+    if (ratio > 1) {
+      ASSERT_GT(multi, 30);
+      EXPECT_LT(wf_multi, -0.01 * e0) << "the coupling must work in the sub-cycled cycles";
+      EXPECT_LT(std::abs(drift), 5e-4); // measured 6.5e-5
+    }
   }
 }
 
