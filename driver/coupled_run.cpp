@@ -87,12 +87,10 @@ public:
     const double f = std::sqrt(cf[0] * cf[0] + cf[1] * cf[1] + cf[2] * cf[2]);
     const double dt = stepper().last_dt();
     impulse += f * dt;
-    // The peak at the shell's step in both modes: a multi-rate cycle's force is the mean over
-    // its shell sub-steps, which would clip a spike shorter than the Euler step.
-    for (const auto& fs : stepper().substep_forces()) {
-      const auto w = whole_target(m, fs);
-      peak_force = std::max(peak_force, std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
-    }
+    // Multi-rate: the cycle's force is the mean of its shell sub-steps'; the largest sub-step
+    // force carries the saw-tooth of the frozen gelatin (docs/coupling.md), so the peak is the
+    // cycles', as the history shows it.
+    peak_force = std::max(peak_force, f);
     if (f > 0 && t_first < 0) t_first = stepper().time() - dt;
     if (f > 0) t_last = stepper().time();
     // Gelatin that left the grid: the outflow totals do not say through which face, so this

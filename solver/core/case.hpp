@@ -101,7 +101,9 @@ struct RunConfig {
   /// Coupled runs: the Euler grid at its own stable step, the shells sub-cycling inside it
   /// (docs/coupling.md, "Multi-rate cycle"); false = one common step, the smaller.
   bool multi_rate = false;
-  int multi_rate_max_ratio = 16; ///< at most this many shell steps per Euler step, >= 1
+  /// At most this many shell steps per Euler step, >= 1; 3 gave single rate's plate threshold
+  /// (16 moved it 1-1.75 m/s lower; docs/coupling.md).
+  int multi_rate_max_ratio = 3;
   bool operator==(const RunConfig&) const = default;
 };
 
