@@ -87,6 +87,9 @@ public:
     const double f = std::sqrt(cf[0] * cf[0] + cf[1] * cf[1] + cf[2] * cf[2]);
     const double dt = stepper().last_dt();
     impulse += f * dt;
+    // Multi-rate: the cycle's force is the mean of its shell sub-steps'; the largest sub-step
+    // force carries the saw-tooth of the frozen gelatin (docs/coupling.md), so the peak is the
+    // cycles', as the history shows it.
     peak_force = std::max(peak_force, f);
     if (f > 0 && t_first < 0) t_first = stepper().time() - dt;
     if (f > 0) t_last = stepper().time();
