@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -26,6 +27,13 @@ namespace fs = std::filesystem;
 
 namespace si::driver {
 namespace {
+
+/// CPU time of this process, s (the runs are single-threaded: threads = 1).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 bool coarse(const std::string& name) {
   return name.find("_coarse.toml") != std::string::npos;
@@ -76,6 +84,7 @@ TEST(CaseMutants, EveryMutantThatLoadsRunsOrStopsWithAClearError) {
     }
     Quiet obs;
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = cpu_seconds();
     try {
       const RunResult r = run_any(c, dir, obs);
       ++ran;
@@ -98,14 +107,19 @@ TEST(CaseMutants, EveryMutantThatLoadsRunsOrStopsWithAClearError) {
     } catch (const std::exception& e) {
       ADD_FAILURE() << file << ": " << typeid(e).name() << ": " << e.what() << "\n" << mutated;
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = cpu_seconds() - cpu0;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (s > slowest_s) slowest_s = s, slowest = file;
     // 3 cycles of a coarse case take well under a second; the hang this test found (a gelatin
-    // sound speed 1e6 times too high: 1e6 Euler sub-steps a cycle) did not end at all.
-    EXPECT_LT(s, limit_s) << file << " took " << s << " s for 3 cycles:\n" << mutated;
+    // sound speed 1e6 times too high: 1e6 Euler sub-steps a cycle) did not end at all. The bound
+    // is on CPU time (a loaded machine stretched the wall time of one mutant to 42.9 s); the wall
+    // time gets 10x that, for a hang that waits instead of computing.
+    EXPECT_LT(s, limit_s) << file << " took " << s << " s of CPU for 3 cycles:\n" << mutated;
+    EXPECT_LT(wall, 10.0 * limit_s) << file << " took " << wall << " s for 3 cycles";
   }
   std::printf("%d mutants: %d not read, %d ran 3 cycles, %d refused before writing, %d stopped "
-              "with a SolverError; slowest %.2f s (%s)\n",
+              "with a SolverError; slowest %.2f s of CPU (%s)\n",
               count, unread, ran, refused, stopped, slowest_s, slowest.c_str());
   EXPECT_GT(ran, count / 7);
   fs::remove_all(root);
