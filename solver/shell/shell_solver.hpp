@@ -107,6 +107,26 @@ struct PressureLoad {
 enum Dof : unsigned { dof_x = 1, dof_y = 2, dof_z = 4, dof_rx = 8, dof_ry = 16, dof_rz = 32 };
 inline constexpr unsigned dof_translations = 7u, dof_rotations = 56u, dof_all = 63u;
 
+/// One edge spring to ground as ShellSolver::add_springs places it: node, unit direction,
+/// stiffness N/m, yield force N.
+struct SpringPlacement {
+  int node;
+  double dx, dy, dz;
+  double k, fy;
+};
+
+/// The springs on `nodes` of a mesh (initial positions x0, y0, z0): per boundary node one spring
+/// along each in-plane edge normal (normals within 30 deg merged, their tributary lengths added)
+/// or three along x, y, z; per-node values scaled on symmetry planes, or from the clamp friction
+/// model (docs/case-format.md, springs). InputError (key `name` or springs.*) for bad values or an
+/// interior node. The solver and the keyword exporter share it.
+std::vector<SpringPlacement> place_springs(const std::vector<std::array<int, 4>>& quads,
+                                           std::span<const double> x0, std::span<const double> y0,
+                                           std::span<const double> z0,
+                                           std::array<bool, 2> symmetry_planes,
+                                           const std::string& name, std::span<const int> nodes,
+                                           const SpringConfig& cfg);
+
 class ShellSolver {
 public:
   ShellSolver(const ShellMesh& mesh, const ShellSection& section, const ShellMaterial& material,

@@ -56,16 +56,20 @@ std::map<std::pair<int, int>, int> free_edges(const std::vector<std::array<int, 
 
 } // namespace
 
-void ShellSolver::add_springs(const std::string& name, std::span<const int> nodes,
-                              const SpringConfig& cfg) {
+std::vector<SpringPlacement> place_springs(const std::vector<std::array<int, 4>>& quads,
+                                           std::span<const double> x0, std::span<const double> y0,
+                                           std::span<const double> z0,
+                                           std::array<bool, 2> symmetry_planes,
+                                           const std::string& name, std::span<const int> nodes,
+                                           const SpringConfig& cfg) {
   check_springs(cfg);
   const bool friction = cfg.model == "friction";
-  SpringSet set{name, springs_.size(), 0};
+  std::vector<SpringPlacement> out;
   // A symmetric model holds half of a node on a symmetry plane (a quarter at the corner of
   // two): its per-node spring is scaled to match; the friction model's tributary length does
   // that by itself, since the edges on the planes are not clamped edges.
   const auto on_plane = [&](int n, int axis) {
-    return options_.symmetry_planes[axis] && on_symmetry_plane(axis == 0 ? x0_[n] : y0_[n]);
+    return symmetry_planes[axis] && on_symmetry_plane(axis == 0 ? x0[n] : y0[n]);
   };
   // trib: the edge length the spring stands for (friction model: the clamp it represents).
   auto add = [&](int n, double dx, double dy, double dz, double trib) {
@@ -74,16 +78,16 @@ void ShellSolver::add_springs(const std::string& name, std::span<const int> node
         friction ? cfg.clamped_faces * cfg.friction_coefficient * cfg.clamp_line_load_N_m * trib
                  : cfg.yield_force_N * share;
     const double k = friction ? fy / cfg.slip_at_yield_m : cfg.stiffness_N_m * share;
-    springs_.push_back({n, dx, dy, dz, k, fy});
+    out.push_back({n, dx, dy, dz, k, fy});
   };
   // Boundary edges: their in-plane normals give the spring directions, half their lengths the
   // tributary length of each end node.
-  const auto edges = free_edges(quads_, on_plane);
+  const auto edges = free_edges(quads, on_plane);
   if (cfg.directions == "xyz") {
     std::map<int, double> trib;
     for (const auto& [k, elem] : edges) {
-      const double dx = x0_[k.second] - x0_[k.first], dy = y0_[k.second] - y0_[k.first],
-                   dz = z0_[k.second] - z0_[k.first];
+      const double dx = x0[k.second] - x0[k.first], dy = y0[k.second] - y0[k.first],
+                   dz = z0[k.second] - z0[k.first];
       const double half = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
       trib[k.first] += half, trib[k.second] += half;
     }
@@ -98,10 +102,10 @@ void ShellSolver::add_springs(const std::string& name, std::span<const int> node
   } else if (cfg.directions == "inplane") {
     std::map<int, std::vector<std::array<double, 4>>> normals; // direction and half edge length
     for (const auto& [k, elem] : edges) {
-      const auto& q = quads_[elem];
+      const auto& q = quads[elem];
       double r31[3], r42[3], n3[3], t[3], d[3];
       for (int c = 0; c < 3; ++c) {
-        const auto& X = c == 0 ? x0_ : (c == 1 ? y0_ : z0_);
+        const auto& X = c == 0 ? x0 : (c == 1 ? y0 : z0);
         r31[c] = X[q[2]] - X[q[0]];
         r42[c] = X[q[3]] - X[q[1]];
         t[c] = X[k.second] - X[k.first];
@@ -142,6 +146,15 @@ void ShellSolver::add_springs(const std::string& name, std::span<const int> node
     throw InputError("", 0, "springs.directions",
                      "expected \"inplane\" or \"xyz\", got \"" + cfg.directions + "\"");
   }
+  return out;
+}
+
+void ShellSolver::add_springs(const std::string& name, std::span<const int> nodes,
+                              const SpringConfig& cfg) {
+  SpringSet set{name, springs_.size(), 0};
+  for (const SpringPlacement& p :
+       place_springs(quads_, x0_, y0_, z0_, options_.symmetry_planes, name, nodes, cfg))
+    springs_.push_back({p.node, p.dx, p.dy, p.dz, p.k, p.fy});
   set.count = springs_.size() - set.first;
   spring_sets_.push_back(set);
   state_.resize(x0_.size(), quads_.size(), state_.num_points(), springs_.size());
