@@ -28,6 +28,7 @@ void BM_CoupledPaperPlate(benchmark::State& state) {
   omp_set_num_threads(threads);
   Quiet obs;
   si::driver::CoupledModel m = si::driver::make_coupled_model(c, opt, obs);
+  omp_set_num_threads(threads); // Gmsh, run while the model is built, sets its own count
   while (m.stepper->time() < 1.5e-4) m.stepper->step(); // contact and the first spike behind
   const long long e0 = m.euler->cycle(), s0 = m.shell->cycle();
   double active = 0;

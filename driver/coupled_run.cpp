@@ -41,24 +41,49 @@ public:
   long long cycle() const override { return stepper().cycle(); }
   double last_dt() const override { return stepper().last_dt(); }
   double next_dt() const override { return stepper().next_dt(); }
-  void step(double dt_limit) override { stepper().step(dt_limit); }
+  void step(double dt_limit) override {
+    sums_.valid = false;
+    stepper().step(dt_limit);
+  }
   bool clips() const override { return false; }
   void save() override {
     stepper().save_state(snapshot);
     m.euler->save_state(euler_snapshot);
   }
   void restore() override {
+    sums_.valid = false;
     stepper().restore_state(snapshot);
     m.euler->restore_state(euler_snapshot);
   }
   std::string check() override {
-    const double e =
-        m.euler->kinetic_energy() + m.euler->internal_energy() + m.shell->energies().total();
+    const Sums& q = sums();
+    const double e = q.euler_kinetic + q.euler_internal + q.shell.total();
     return std::isfinite(e) ? std::string() : "the energies are not finite (NaN)";
   }
+  /// The energy sums of the current state: check() and record() both need them, and the Euler
+  /// ones are serial walks over the active grid, so they are taken once a cycle (every change
+  /// of the state, step, restore or read, drops them).
+  struct Sums {
+    bool valid = false;
+    double euler_kinetic = 0, euler_internal = 0;
+    shell::Energies shell;
+  };
+  const Sums& sums() {
+    if (!sums_.valid) {
+      sums_.euler_kinetic = m.euler->kinetic_energy();
+      sums_.euler_internal = m.euler->internal_energy();
+      sums_.shell = m.shell->energies();
+      sums_.valid = true;
+    }
+    return sums_;
+  }
+  Sums sums_;
 
   void write_state(io::CheckpointWriter& w) override { visit_state(w); }
-  void read_state(io::CheckpointReader& r) override { visit_state(r); }
+  void read_state(io::CheckpointReader& r) override {
+    sums_.valid = false;
+    visit_state(r);
+  }
 
   LoopPlan plan() const override {
     LoopPlan p;
@@ -83,7 +108,8 @@ public:
   void record() override {
     const auto& e = *m.euler;
     const auto& T = e.totals();
-    const auto en = m.shell->energies();
+    const Sums& q = sums();
+    const shell::Energies& en = q.shell;
     const auto cf = whole_target(m, stepper().contact_force());
     const double f = std::sqrt(cf[0] * cf[0] + cf[1] * cf[1] + cf[2] * cf[2]);
     const double dt = stepper().last_dt();
@@ -111,9 +137,9 @@ public:
     p_through = g.through_p;
     p_toward = g.toward_p;
     const double ecpl = stepper().coupling().totals().energy_J();
-    const double etot = e.kinetic_energy() + e.internal_energy() + T.hourglass_work_J +
-                        T.boundary_energy_J + T.remap_ke_lost_J + T.debris_energy_J + en.total() -
-                        en.external_work + ecpl;
+    const double eke = q.euler_kinetic, eie = q.euler_internal;
+    const double etot = eke + eie + T.hourglass_work_J + T.boundary_energy_J + T.remap_ke_lost_J +
+                        T.debris_energy_J + en.total() - en.external_work + ecpl;
     // The edge supports or springs (set_reaction: the symmetry planes' constraints are not in it).
     const double redge = sf * m.shell->set_reaction("edge_all")[2];
     // Closest approach to erosion and its distance from the impact point (initial position).
@@ -129,8 +155,8 @@ public:
             {"contact_force", "N", f},
             {"contact_force_z", "N", -cf[2]},
             {"impulse", "N s", impulse},
-            {"energy_euler_kinetic", "J", sf * e.kinetic_energy()},
-            {"energy_euler_internal", "J", sf * e.internal_energy()},
+            {"energy_euler_kinetic", "J", sf * eke},
+            {"energy_euler_internal", "J", sf * eie},
             {"energy_euler_hourglass", "J", sf * T.hourglass_work_J},
             {"energy_euler_boundary", "J", sf * T.boundary_energy_J},
             {"energy_shell_kinetic", "J", sf * en.kinetic},

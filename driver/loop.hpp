@@ -38,11 +38,13 @@ public:
 };
 
 struct LoopPlan {
-  double t_end_s = 0;            ///< solver time at which the run ends
-  double out_dt_s = 0;           ///< interval between frames (<= 0: one at the start and the end)
-  long long max_cycles = 0;      ///< > 0: stop (not completed) after this many cycles
-  double t_shift_s = 0;          ///< solver time - the histories' time (progress shows the latter)
-  int snapshot_every = 16;       ///< cycles between snapshots (a retry replays at most this many)
+  double t_end_s = 0;       ///< solver time at which the run ends
+  double out_dt_s = 0;      ///< interval between frames (<= 0: one at the start and the end)
+  long long max_cycles = 0; ///< > 0: stop (not completed) after this many cycles
+  double t_shift_s = 0;     ///< solver time - the histories' time (progress shows the latter)
+  /// Cycles between snapshots (a retry replays at most this many). A snapshot copies the whole
+  /// Euler state (98 MB on the paper plate); every 16 cycles that was 6 % of a 2-thread probe.
+  int snapshot_every = 64;
   double checkpoint_every_s = 0; ///< > 0: hooks.checkpoint() after this much wall time
   /// A restarted run: no frame at the start, the next output at `next_out_s`.
   bool resume = false;

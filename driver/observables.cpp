@@ -112,30 +112,36 @@ double cell_uz(const euler::EulerSolver& s, int i, int j, int k) {
 
 GelatinState gelatin_state(const CoupledModel& md, double thickness_m) {
   const GridSpec& grid = md.grid;
-  const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
+  const int nx = grid.cells[0];
   const double h = grid.spacing[0];
   std::vector<std::uint8_t> intact;
   const std::vector<double> zs = column_surface(md, intact);
   const double off = 0.5 * thickness_m + h;
   const auto m = md.euler->mass(0);
   GelatinState g;
-  for (int k = 0; k < nz; ++k) {
+  // Only the active bricks can hold mass; rows() walks them in the dense order, so the sums take
+  // the same terms in the same order as a loop over the whole grid.
+  const euler::BrickSet& act = md.euler->active();
+  const auto [k0, k1] = act.planes(euler::Along::cell);
+  for (int k = k0; k < k1; ++k) {
     const double zc = grid.origin[2] + (k + 0.5) * h;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const double mc = m[grid.index(i, j, k)];
-        if (mc == 0) continue;
-        const std::size_t col = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
-        const double z = zs[col];
-        const double p = -mc * cell_uz(*md.euler, i, j, k);   // toward the target (-z) positive
-        const bool beyond = std::isfinite(z) && zc < z - off; // NaN: no element covers it
-        if (beyond) g.beyond_kg += mc, g.beyond_p += p;
-        if (beyond && zc < z - off - h && intact[col]) g.leaked_kg += mc;
-        if (beyond && p > 0)
-          g.through_kg += mc, g.through_p += p;
-        else if (p > 0)
-          g.toward_p += p;
-      }
+    act.rows(
+        k, euler::Along::cell, euler::Along::cell, euler::Along::cell, [&](int j, int i0, int i1) {
+          for (int i = i0; i < i1; ++i) {
+            const double mc = m[grid.index(i, j, k)];
+            if (mc == 0) continue;
+            const std::size_t col = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+            const double z = zs[col];
+            const double p = -mc * cell_uz(*md.euler, i, j, k);   // toward the target (-z) positive
+            const bool beyond = std::isfinite(z) && zc < z - off; // NaN: no element covers it
+            if (beyond) g.beyond_kg += mc, g.beyond_p += p;
+            if (beyond && zc < z - off - h && intact[col]) g.leaked_kg += mc;
+            if (beyond && p > 0)
+              g.through_kg += mc, g.through_p += p;
+            else if (p > 0)
+              g.toward_p += p;
+          }
+        });
   }
   return g;
 }

@@ -1,6 +1,7 @@
 // BrickSet: the active bricks of the Euler grid, their runs along x and the active cell count.
 #include "euler/bricks.hpp"
 
+#include <omp.h>
 #include <stdexcept>
 
 namespace si::euler {
@@ -20,6 +21,13 @@ BrickSet::BrickSet(std::array<int, 3> cells, int edge, int halo)
 }
 
 void BrickSet::set_occupied(std::span<const unsigned char> occupied) {
+  // Most cycles move no material into a new brick: the mask is then the same (it is derived
+  // from `occupied` alone), and the serial halo marking and rebuild are skipped.
+  if (from_occupied_ &&
+      std::equal(occupied.begin(), occupied.end(), last_occupied_.begin(), last_occupied_.end()))
+    return;
+  last_occupied_.assign(occupied.begin(), occupied.end());
+  from_occupied_ = true;
   std::fill(mask_.begin(), mask_.end(), 0);
   const int h = halo_;
   for (int bz = 0; bz < nb_[2]; ++bz)
@@ -35,14 +43,26 @@ void BrickSet::set_occupied(std::span<const unsigned char> occupied) {
 }
 
 void BrickSet::set_all() {
+  from_occupied_ = false;
   std::fill(mask_.begin(), mask_.end(), 1);
   rebuild();
+}
+
+int BrickSet::max_threads() {
+  return omp_get_max_threads();
+}
+int BrickSet::num_threads() {
+  return omp_get_num_threads();
+}
+int BrickSet::thread_num() {
+  return omp_get_thread_num();
 }
 
 void BrickSet::rebuild() {
   list_.clear();
   runs_.clear();
   row_start_.assign(static_cast<std::size_t>(nb_[1]) * nb_[2] + 1, 0);
+  row_bricks_.assign(static_cast<std::size_t>(nb_[1]) * nb_[2], 0);
   zlo_ = nb_[2], zhi_ = 0;
   active_cells_ = 0;
   for (int bz = 0; bz < nb_[2]; ++bz)
@@ -53,6 +73,7 @@ void BrickSet::rebuild() {
         const std::size_t b = brick_index(bx, by, bz);
         if (!mask_[b]) continue;
         list_.push_back(b);
+        ++row_bricks_[r];
         zlo_ = std::min(zlo_, bz), zhi_ = std::max(zhi_, bz + 1);
         long long cells = 1;
         for (int a = 0; a < 3; ++a) {

@@ -116,13 +116,36 @@ public:
   template <class Fn>
   void for_rows(Along az, Along ay, Along ax, bool parallel, Fn&& fn) const {
     const auto [k0, k1] = planes(az);
-    const int nby = nb_[1];
-    const long long n = static_cast<long long>(k1 - k0) * nby;
-#pragma omp parallel for schedule(static) if (parallel)
-    for (long long q = 0; q < n; ++q) {
-      const int k = k0 + static_cast<int>(q / nby), by = static_cast<int>(q % nby);
+    for_pairs(k0, k1, parallel, [&](int k, int by) {
       rows_of(k, by, az, ay, ax, [&](int j, int i0, int i1) { fn(k, j, i0, i1); });
-    }
+    });
+  }
+  /// fn(k, by) for the (plane, brick row) pairs of planes [k0, k1), in order on one thread;
+  /// `parallel`: OpenMP over contiguous ranges of pairs holding equal numbers of active bricks.
+  /// A pancake's wide planes lie at one end of the active box and its narrow cylinder at the
+  /// other, so equal counts of pairs (schedule static) left one thread twice the other's work.
+  /// Only for loops where each pair writes its own indices: any split gives the same result.
+  template <class Fn>
+  void for_pairs(int k0, int k1, bool parallel, Fn&& fn) const {
+    // Whole planes per thread, cut as for_planes cuts them: each thread then touches the same
+    // planes in every loop of the cycle, and they stay in its core's cache.
+    for_planes(k0, k1, parallel, [&](int k) {
+      for (int by = 0; by < nb_[1]; ++by) fn(k, by);
+    });
+  }
+  /// fn(k) for planes [k0, k1), in order on one thread; `parallel`: OpenMP over contiguous
+  /// ranges of planes holding equal numbers of active bricks. For loops whose sums go per plane
+  /// (plane_sums): each plane is one thread's whole, so the result is the same for any split.
+  template <class Fn>
+  void for_planes(int k0, int k1, bool parallel, Fn&& fn) const {
+    split_parallel(
+        std::max(k1 - k0, 0), parallel,
+        [&](long long q) {
+          long long w = 0;
+          for (int by = 0; by < nb_[1]; ++by) w += row_work(k0 + q, by);
+          return w;
+        },
+        [&](long long q) { fn(k0 + static_cast<int>(q)); });
   }
   /// fn(t1, t2) over the indices on domain face f (x-, x+, y-, ...: normal d = f / 2) that belong
   /// to active bricks, t1 along (d + 1) % 3 and t2 along (d + 2) % 3, both of kind `kind` (node or
@@ -142,13 +165,9 @@ public:
   }
 
 private:
-  static bool closed(Along a) {
-    return a == Along::face || a == Along::psi;
-  }
+  static bool closed(Along a) { return a == Along::face || a == Along::psi; }
   /// Brick along axis a that owns index t (the last brick also owns the layers past the cells).
-  int owner(int a, int t) const {
-    return std::min(t / edge_, nb_[a] - 1);
-  }
+  int owner(int a, int t) const { return std::min(t / edge_, nb_[a] - 1); }
   /// End of the index range that bricks [., b1) own along a for kind `kind`.
   int upper(int a, Along kind, int b1) const {
     if (b1 < nb_[a]) return b1 * edge_;
@@ -170,13 +189,63 @@ private:
       fn(j, runs[q].first * edge_, upper(0, ax, runs[q].second) + (closed(ax) ? 1 : 0));
   }
   void rebuild();
+  /// Work of one (plane, brick row) pair: its active bricks, plus one for the pair's own cost.
+  long long row_work(long long k, long long by) const {
+    const int bz = owner(2, static_cast<int>(k));
+    const std::size_t r = row(static_cast<int>(by), bz);
+    return 1 + row_bricks_[r];
+  }
+  /// body(q) for q in [0, n): serially in order, or (`parallel`) each thread a contiguous range
+  /// of near-equal total work(q). Thread t takes parts t, t + T, ... of omp_get_max_threads()
+  /// parts, so a region given fewer threads still covers every part.
+  template <class Work, class Body>
+  static void split_parallel(long long n, bool parallel, Work&& work, Body&& body) {
+    if (!parallel || n < 2) {
+      for (long long q = 0; q < n; ++q) body(q);
+      return;
+    }
+    const int parts = max_threads();
+    std::vector<long long> cut = balanced_cuts(n, parts, work);
+#pragma omp parallel
+    {
+      const int nt = num_threads(), t0 = thread_num();
+      for (int p = t0; p < parts; p += nt)
+        for (long long q = cut[static_cast<std::size_t>(p)];
+             q < cut[static_cast<std::size_t>(p) + 1]; ++q)
+          body(q);
+    }
+  }
+  /// Cut points 0 = c_0 <= ... <= c_parts = n with each [c_p, c_p+1) near 1 / parts of the work.
+  template <class Work>
+  static std::vector<long long> balanced_cuts(long long n, int parts, Work& work) {
+    std::vector<long long> prefix(static_cast<std::size_t>(n) + 1, 0);
+    for (long long q = 0; q < n; ++q)
+      prefix[static_cast<std::size_t>(q) + 1] = prefix[static_cast<std::size_t>(q)] + work(q);
+    std::vector<long long> cut(static_cast<std::size_t>(parts) + 1, n);
+    cut[0] = 0;
+    const long long total = prefix.back();
+    for (int p = 1; p < parts; ++p) {
+      const long long target = (total * p + parts - 1) / parts;
+      cut[static_cast<std::size_t>(p)] =
+          std::lower_bound(prefix.begin(), prefix.end(), target) - prefix.begin();
+      cut[static_cast<std::size_t>(p)] =
+          std::max(cut[static_cast<std::size_t>(p)], cut[static_cast<std::size_t>(p) - 1]);
+    }
+    return cut;
+  }
+  static int max_threads();
+  static int num_threads();
+  static int thread_num();
 
   std::array<int, 3> n_{0, 0, 0}, nb_{0, 0, 0};
   int edge_ = 8, halo_ = 1;
   std::vector<unsigned char> mask_;
+  std::vector<unsigned char> last_occupied_; ///< the set_occupied input the mask was made from
+  bool from_occupied_ = false;
   std::array<std::vector<std::size_t>, 3> at_; ///< per axis: cell index -> brick index offset
   std::vector<std::size_t> list_;
   std::vector<int> row_start_;            ///< per brick row (by, bz): its runs in runs_
+  std::vector<long long> row_bricks_;     ///< per brick row: its active bricks
   std::vector<std::pair<int, int>> runs_; ///< maximal runs [bx0, bx1) of active bricks
   /// Per brick row, its runs less those of the next row in y (close_y_) or in z (close_z_):
   /// where a closed walk takes the face on the far side.

@@ -73,8 +73,7 @@ void EulerSolver::cell_pass() {
   std::vector<int> err_mat(err_cell.size(), -1), err_code(err_cell.size(), 0);
   double* hg_plane = plane_sums();
 
-#pragma omp parallel for schedule(static) if (par_)
-  for (int k = k0; k < k1; ++k) {
+  act_.for_planes(k0, k1, par_, [&](int k) {
     double hg_power = 0;
     act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
       for (int i = i0; i < i1; ++i) {
@@ -143,7 +142,7 @@ void EulerSolver::cell_pass() {
       }
     });
     hg_plane[k - k0] = hg_power;
-  }
+  });
   for (std::size_t kk = 0; kk < err_cell.size(); ++kk)
     if (err_cell[kk] >= 0) {
       fail(static_cast<std::size_t>(err_cell[kk]), err_mat[kk], error_cause(err_code[kk]));

@@ -149,15 +149,11 @@ void EulerSolver::face_fluxes(double dt) {
     });
   };
   // Over (plane, brick row) pairs, as BrickSet::for_rows: no reduction here.
-  const int nby = act_.bricks()[1];
-  const long long n = static_cast<long long>(k1 - k0) * nby;
-#pragma omp parallel for schedule(static) if (par_)
-  for (long long q = 0; q < n; ++q) {
-    const int k = k0 + static_cast<int>(q / nby), by = static_cast<int>(q % nby);
+  act_.for_pairs(k0, k1, par_, [&](int k, int by) {
     direction.template operator()<0>(k, by);
     direction.template operator()<1>(k, by);
     direction.template operator()<2>(k, by);
-  }
+  });
 }
 
 // Inline: called per cell by the predictor and the cell update.
@@ -250,8 +246,7 @@ void EulerSolver::lagrange_step(double dt) {
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
   const auto [k0, k1] = act_.planes(Along::cell);
   double* work_plane = plane_sums(); // viscous work, hourglass power
-#pragma omp parallel for schedule(static) if (par_)
-  for (int k = k0; k < k1; ++k) {
+  act_.for_planes(k0, k1, par_, [&](int k) {
     double visc = 0, hgw = 0;
     act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
       for (int i = i0; i < i1; ++i) {
@@ -301,7 +296,7 @@ void EulerSolver::lagrange_step(double dt) {
       }
     });
     work_plane[2 * (k - k0)] = visc, work_plane[2 * (k - k0) + 1] = hgw;
-  }
+  });
   double work[2] = {0, 0};
   add_plane_sums(k1 - k0, 2, work);
   totals_.viscous_work_J += work[0];

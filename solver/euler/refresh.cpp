@@ -142,8 +142,7 @@ void EulerSolver::refresh() {
   const int nb = nm_ + 4; // per plane: mass per material, 3 momentum, energy
   double* debris_plane = plane_sums();
   const bool has_void = mat_[filler_].kind == MaterialKind::empty;
-#pragma omp parallel for schedule(static) if (par_)
-  for (int k = k0; k < k1; ++k) {
+  act_.for_planes(k0, k1, par_, [&](int k) {
     double* sum = debris_plane + static_cast<std::size_t>(k - k0) * nb;
     act_.rows(k, Along::cell, Along::cell, Along::cell, [&](int j, int i0, int i1) {
       for (int i = i0; i < i1; ++i) {
@@ -175,7 +174,7 @@ void EulerSolver::refresh() {
         }
       }
     });
-  }
+  });
   std::vector<double> debris(nb, 0.0);
   add_plane_sums(k1 - k0, nb, debris.data());
   for (int m = 0; m < nm_; ++m) totals_.debris_mass_kg[m] += debris[m];

@@ -456,8 +456,7 @@ void EulerSolver::deposit_remap_ke() {
   // heat in the cells around each node, shared by each cell's share of the nodal mass.
   const auto [k0, k1] = act_.planes(Along::node);
   double* ke_plane = plane_sums(); // remap KE loss: all nodes, massless nodes
-#pragma omp parallel for schedule(static) if (par_)
-  for (int k = k0; k < k1; ++k) {
+  act_.for_planes(k0, k1, par_, [&](int k) {
     double total = 0, lost = 0;
     act_.rows(k, Along::node, Along::node, Along::node, [&](int j, int i0, int i1) {
       for (int i = i0; i < i1; ++i) {
@@ -467,7 +466,7 @@ void EulerSolver::deposit_remap_ke() {
       }
     });
     ke_plane[2 * (k - k0)] = total, ke_plane[2 * (k - k0) + 1] = lost;
-  }
+  });
   double ke[2] = {0, 0};
   add_plane_sums(k1 - k0, 2, ke);
   totals_.remap_ke_J += ke[0];

@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <gtest/gtest.h>
+#include <numeric>
 #include <omp.h>
 #include <random>
 #include <stdexcept>
@@ -193,4 +194,52 @@ TEST(Bricks, RestoreAfterTheMaterialMovedOnRedoesTheStepsBitwise) {
   EXPECT_EQ(mask_of(s), mask_saved);
   for (int it = 0; it < 60; ++it) s.step();
   EXPECT_EQ(bit_diffs(record(s), first), 0u);
+}
+
+// The threaded plane and pair loops: every index once, each part a contiguous range, and the
+// parts near-equal in active bricks (a cone of bricks: wide planes at one end, narrow at the
+// other, as a pancake and its cylinder).
+TEST(Bricks, PlanesAndPairsSplitIntoContiguousPartsOfEqualWork) {
+  const std::array<int, 3> cells{24, 20, 32};
+  BrickSet b(cells, 2, 0);
+  const auto nb = b.bricks();
+  std::vector<unsigned char> occ(b.num_bricks(), 0);
+  for (int bz = 0; bz < nb[2]; ++bz)
+    for (int by = 0; by < nb[1]; ++by)
+      for (int bx = 0; bx < nb[0]; ++bx)
+        if (bx + by < nb[0] - bz * nb[0] / nb[2]) occ[b.brick_index(bx, by, bz)] = 1;
+  b.set_occupied(occ);
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    const int k0 = 0, k1 = cells[2];
+    std::vector<int> plane_thread(static_cast<std::size_t>(k1), -1), seen(plane_thread.size(), 0);
+    b.for_planes(k0, k1, true, [&](int k) {
+#pragma omp atomic
+      ++seen[static_cast<std::size_t>(k)];
+      plane_thread[static_cast<std::size_t>(k)] = omp_get_thread_num();
+    });
+    std::vector<long long> work(static_cast<std::size_t>(threads), 0);
+    for (int k = k0; k < k1; ++k) {
+      EXPECT_EQ(seen[static_cast<std::size_t>(k)], 1) << "plane " << k << ", " << threads;
+      if (k > k0) // contiguous: the thread number never goes back
+        EXPECT_GE(plane_thread[static_cast<std::size_t>(k)],
+                  plane_thread[static_cast<std::size_t>(k) - 1]);
+      long long w = 0; // active bricks of the plane's layer
+      for (int by = 0; by < nb[1]; ++by)
+        for (int bx = 0; bx < nb[0]; ++bx) w += b.active(b.brick_index(bx, by, k / 2));
+      work[static_cast<std::size_t>(plane_thread[static_cast<std::size_t>(k)])] += w;
+    }
+    const long long total = std::accumulate(work.begin(), work.end(), 0LL);
+    for (long long w : work) // within one plane's work (at most 144 bricks) of an equal share
+      EXPECT_NEAR(static_cast<double>(w), static_cast<double>(total) / threads, 144.0 + nb[1])
+          << threads << " threads";
+    std::vector<int> pair_seen(static_cast<std::size_t>(k1) * nb[1], 0);
+    b.for_pairs(k0, k1, true, [&](int k, int by) {
+#pragma omp atomic
+      ++pair_seen[static_cast<std::size_t>(k) * nb[1] + by];
+    });
+    for (int s : pair_seen) EXPECT_EQ(s, 1);
+  }
+  omp_set_num_threads(saved);
 }
