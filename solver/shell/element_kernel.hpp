@@ -50,6 +50,7 @@ struct ElementViews {
   std::span<const double> cos2f, sin2f;               ///< element fibre angle (2 phi)
   std::span<const double> zeta, weight, cos2a, sin2a; ///< per through-thickness point
   std::span<const PressureLoad> pressures;
+  std::span<const double> mass, inertia; ///< lumped nodal mass and rotational inertia
   std::span<double> gam, hgq, pstrain, efor, eext, res, eint, ehg, wext, dte;
   std::span<std::uint8_t> eroded;
   std::span<const std::uint8_t> failed; ///< per point, after the material call

@@ -321,6 +321,7 @@ ElementViews ShellSolver::element_views(std::span<const std::uint8_t> failed) {
   v.quads = quads_, v.cos2f = cos2f_, v.sin2f = sin2f_;
   v.zeta = zeta_, v.weight = weight_, v.cos2a = cos2a_, v.sin2a = sin2a_;
   v.pressures = pressures_;
+  v.mass = mass_, v.inertia = inertia_;
   v.gam = S.shear_strains(), v.hgq = S.hourglass_forces(), v.pstrain = S.point_strains();
   v.efor = S.element_forces(), v.eext = S.element_loads(), v.res = S.resultants();
   v.eint = S.internal_energy(), v.ehg = S.hourglass_energy(), v.wext = S.external_work();

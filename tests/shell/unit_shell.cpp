@@ -68,6 +68,46 @@ TEST(ShellUnit, CriticalStepFormula) {
   EXPECT_NEAR(s.stable_dt(), 0.67 * a / c, 1e-15);
 }
 
+// A nearly failed strip at a hole's rim is stretched far beyond its mesh size while its nodal
+// rotational inertia stays scaled from the initial area; the out-of-plane hourglass mode, whose
+// rotation arms are the current coordinates, then outruns the membrane step (the 424 x 97
+// half-ring at 147.5 m/s: omega dt = 2.02, the energy error 4.38). Here: a 4 mm square steel
+// element moved, stress-free, to 24 x 8 mm. Its step must follow that mode, and the mode, set
+// going, must stay bounded.
+TEST(ShellUnit, StretchedElementStepFollowsTheWarpModeAndStaysStable) {
+  const double a0 = 0.004, h = 0.0032, rho = 7800.0;
+  ShellMesh mesh = structured_rectangle(0, 0, a0, a0, 1, 1);
+  ShellOptions opt;
+  opt.dt_safety = 0.67;
+  ShellSolver s(mesh, section(h, 3), steel(), opt);
+  test::NodeArrays na = test::nodes_of(s);
+  const double a = 6 * a0, b = 2 * a0;
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) na.x[n] *= 6, na.y[n] *= 2;
+  // The out-of-plane hourglass pattern h = (1, -1, 1, -1) in the node order of the quad.
+  const auto& q = s.quads()[0];
+  const double hv[4] = {1e-3, -1e-3, 1e-3, -1e-3};
+  for (int i = 0; i < 4; ++i) na.vz[static_cast<std::size_t>(q[i])] = hv[i];
+  test::put_nodes(s, na);
+  s.compute_forces(0.0);
+  // omega^2 = C_w sum g^2 (1/m + arm^2 / I), C_w = k_s G t A (B.B) / 6 (docs/shell.md).
+  const double G = 2.0e11 / (2 * 1.3), ks = 5.0 / 6.0;
+  const double m = rho * h * a0 * a0 / 4, I = m * std::max(h * h / 12, a0 * a0 / 8);
+  const double Cw = ks * G * h * (a * b) * (1 / (a * a) + 1 / (b * b)) / 6;
+  const double arm2 = 0.25 * (0.25 * a * a + 0.25 * b * b);
+  const double omega = std::sqrt(Cw * 4 * (1 / m + arm2 / I));
+  const double c = std::sqrt(2.0e11 / (rho * (1 - 0.09)));
+  const double membrane = a * b / std::sqrt(a * a + b * b) / c;
+  ASSERT_LT(2 / omega, 0.5 * membrane); // the case this test is about
+  EXPECT_NEAR(s.state().critical_dt()[0], 2 / omega, 1e-9 * (2 / omega));
+  EXPECT_LT(s.stable_dt() * omega, 2.0);
+  double vmax = 0;
+  for (int it = 0; it < 400; ++it) {
+    s.step();
+    for (double v : s.state().vz()) vmax = std::max(vmax, std::abs(v));
+  }
+  EXPECT_LT(vmax, 1e-2); // a growing mode reaches any bound within a few dozen steps
+}
+
 TEST(ShellUnit, LumpedMassAndInertia) {
   ShellMesh mesh = structured_rectangle(0, 0, 0.3, 0.2, 6, 4);
   const double h = 0.004;
