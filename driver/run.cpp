@@ -3,6 +3,7 @@
 #include "driver/run_common.hpp"
 #include "io/case/case_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
 
@@ -40,6 +41,20 @@ std::string energy_error_warning(double energy_error_rel) {
                      "somewhere (histories.csv, energy_error_rel); do not trust its verdict "
                      "and forces",
                      energy_error_rel, 100 * kEnergyErrorWarning);
+}
+
+std::string negative_energy_warning(const History& h) {
+  const HistoryColumn *ie = h.find("energy_shell_internal"), *et = h.find("energy_total"),
+                      *t = h.find("time");
+  if (!ie || !et || !t || h.rows() == 0 || !(et->values[0] > 0)) return {};
+  const auto low = std::min_element(ie->values.begin(), ie->values.end());
+  const double e0 = et->values[0];
+  if (!(*low < -kEnergyErrorWarning * e0)) return {};
+  const std::size_t at = static_cast<std::size_t>(low - ie->values.begin());
+  return fmt::format("the shell's internal energy fell to {:.4g} J at t = {:.4g} s ({:.3g} of the "
+                     "initial energy): a shell instability (histories.csv, "
+                     "energy_shell_internal); do not trust the forces after it",
+                     *low, t->values[at], *low / e0);
 }
 
 RunResult restart_run(const std::filesystem::path& run_dir, RunObserver& obs, int threads) {

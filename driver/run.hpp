@@ -22,6 +22,11 @@ inline constexpr double kEnergyErrorWarning = 0.01;
 
 /// The warning a finished run gives for its energy error; empty when within kEnergyErrorWarning.
 std::string energy_error_warning(double energy_error_rel);
+/// The warning for a coupled run whose shell internal energy went below -1 % of the initial
+/// total energy (internal energy is stored plus dissipated work: never negative), else "".
+/// Catches a runaway that conserves the energy sum (a shell node fed by energy its element
+/// created). Reads the history columns energy_shell_internal, energy_total and time.
+std::string negative_energy_warning(const History& h);
 
 struct RunResult {
   std::filesystem::path out_dir;

@@ -209,6 +209,8 @@ inline RunResult run_with_outputs(Run& run, const Case& c, const std::filesystem
   // a verdict; say that it is not to be trusted.
   if (const std::string w = energy_error_warning(r.summary.energy_error_rel); !w.empty())
     obs.on_log(LogLevel::warning, w);
+  if (const std::string w = negative_energy_warning(run.hist); !w.empty())
+    obs.on_log(LogLevel::warning, w);
   r.history = std::move(run.hist);
   return r;
 }

@@ -99,5 +99,22 @@ TEST(Summary, EnergyErrorBeyondOnePercentWarns) {
   EXPECT_NE(energy_error_warning(std::nan("")), "");
 }
 
+// A runaway that keeps the energy sum (the 155 m/s half-ring: shell internal energy -0.676 of
+// the initial energy, the energy error 4e-3) warns through the negative internal energy; the
+// 265 other runs under runs/ never go below zero.
+TEST(Summary, NegativeShellInternalEnergyWarns) {
+  const auto history = [](double low) {
+    return History::from_columns({{"time", "s", {0.0, 1e-3, 2e-3}},
+                                  {"energy_total", "J", {11532.0, 11532.0, 11490.0}},
+                                  {"energy_shell_internal", "J", {0.0, low, 361.8}}});
+  };
+  EXPECT_EQ(negative_energy_warning(history(400.0)), "");
+  EXPECT_EQ(negative_energy_warning(history(-100.0)), ""); // -0.9 %: within round-off's reach
+  const std::string w = negative_energy_warning(history(-3802.4));
+  EXPECT_NE(w.find("-3802"), std::string::npos) << w;
+  EXPECT_NE(w.find("t = 0.001"), std::string::npos) << w;
+  EXPECT_EQ(negative_energy_warning(History{}), ""); // a rigid run has no shell columns
+}
+
 } // namespace
 } // namespace si::driver
