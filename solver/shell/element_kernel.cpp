@@ -114,10 +114,12 @@ double hourglass_update(const ElementConstants& c, ElemScratch& s, const Local& 
   double wr1 = 0.0, wr2 = 0.0;
   for (int i = 0; i < 4; ++i) wr1 += s.b2[i] * L.vl[i][2], wr2 -= s.b1[i] * L.vl[i][2];
   double qd[5] = {0, 0, 0, 0, 0}, bb = 0.0;
+  s.hz = 0.0;
   for (int i = 0; i < 4; ++i) {
     s.g[i] = kHg[i] - hx * s.b1[i] - hy * s.b2[i];
     const double d[3] = {L.X[i][0] - L.xc[0], L.X[i][1] - L.xc[1], L.X[i][2] - L.xc[2]};
     const double zl = dot3(s.e3, d);
+    s.hz += s.g[i] * zl;
     qd[0] += s.g[i] * (L.vl[i][0] - wr2 * zl);
     qd[1] += s.g[i] * (L.vl[i][1] + wr1 * zl);
     qd[2] += s.g[i] * (L.vl[i][2] - 0.5 * (L.yl[i] * L.wl[i][0] - L.xl[i] * L.wl[i][1]));
@@ -342,7 +344,11 @@ void element_forces(const ElementConstants& c, const ElementViews& views, const 
       const double b1 = s.b1[i], b2 = s.b2[i], g = s.g[i];
       const double fx = A * (b1 * N[0] + b2 * N[2]) + Q[0] * g;
       const double fy = A * (b2 * N[1] + b1 * N[2]) + Q[1] * g;
-      const double fz = A * (b1 * Qx + b2 * Qy) + Q[2] * g;
+      // The membrane rates hold the rotation from the w gradient times the warp offsets
+      // (qdot_x += hz sum b1 vz, qdot_y += hz sum b2 vz): their conjugate z forces, so that the
+      // hourglass forces do exactly the work Q . qdot that its energy books. Without them a
+      // folded element's membrane hourglass fed its nodes (-2 kJ on the 155 m/s half-ring).
+      const double fz = A * (b1 * Qx + b2 * Qy) + Q[2] * g + s.hz * (Q[0] * b1 + Q[1] * b2);
       const double mx =
           A * (-b2 * M[1] - b1 * M[2] - 0.25 * Qy) + Q[3] * g - 0.5 * Q[2] * g * s.yl[i];
       const double my =

@@ -25,6 +25,7 @@ struct ElemScratch {
   double lmax;               // longest edge, m
   double v[4][6];            // nodal velocities (translations, rotations), global
   double dehg;               // hourglass energy increment, J
+  double hz;                 // sum g_I z_I: the warp offsets' hourglass moment (membrane rates)
 };
 
 /// Per-point arrays of one chunk (chunk x points each): material-axis strains in, stresses out,

@@ -99,10 +99,12 @@ double hourglass_update(const ElementConstants& c, ElemScratch& s, const Local& 
   double wr1 = 0.0, wr2 = 0.0;
   for (int i = 0; i < 4; ++i) wr1 += s.b2[i] * L.vl[i][2], wr2 -= s.b1[i] * L.vl[i][2];
   double qd[5] = {0, 0, 0, 0, 0}, bb = 0.0;
+  s.hz = 0.0;
   for (int i = 0; i < 4; ++i) {
     s.g[i] = kHg[i] - hx * s.b1[i] - hy * s.b2[i];
     const double d[3] = {L.X[i][0] - L.xc[0], L.X[i][1] - L.xc[1], L.X[i][2] - L.xc[2]};
     const double zl = dot3(s.e3, d);
+    s.hz += s.g[i] * zl;
     qd[0] += s.g[i] * (L.vl[i][0] - wr2 * zl);
     qd[1] += s.g[i] * (L.vl[i][1] + wr1 * zl);
     qd[2] += s.g[i] * (L.vl[i][2] - 0.5 * (L.yl[i] * L.wl[i][0] - L.xl[i] * L.wl[i][1]));
@@ -323,7 +325,7 @@ void element_forces(const ElementConstants& c, const ElementViews& views, std::s
       const double b1 = s.b1[i], b2 = s.b2[i], g = s.g[i];
       const double fx = A * (b1 * N[0] + b2 * N[2]) + Q[0] * g;
       const double fy = A * (b2 * N[1] + b1 * N[2]) + Q[1] * g;
-      const double fz = A * (b1 * Qx + b2 * Qy) + Q[2] * g;
+      const double fz = A * (b1 * Qx + b2 * Qy) + Q[2] * g + s.hz * (Q[0] * b1 + Q[1] * b2);
       const double mx =
           A * (-b2 * M[1] - b1 * M[2] - 0.25 * Qy) + Q[3] * g - 0.5 * Q[2] * g * s.yl[i];
       const double my =
@@ -346,7 +348,16 @@ void element_forces(const ElementConstants& c, const ElementViews& views, std::s
 
     if (loads) element_pressure(ev, e, s, t, dt);
 
-    const double dte = s.area / (s.lmax * c.wave_speed);
+    double bb = 0.0, qm = 0.0; // the out-of-plane hourglass mode's step (warp_mode_step)
+    for (int i = 0; i < 4; ++i) {
+      bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
+      const auto n = static_cast<std::size_t>(ev.quads[e][i]);
+      qm += s.g[i] * s.g[i] *
+            (1.0 / ev.mass[n] + 0.25 * (s.xl[i] * s.xl[i] + s.yl[i] * s.yl[i]) / ev.inertia[n]);
+    }
+    const double w2 = c.cw_fac * s.area * bb * qm;
+    const double dte =
+        std::min(s.area / (s.lmax * c.wave_speed), w2 > 0.0 ? 2.0 / std::sqrt(w2) : 1e300);
     ev.dte[e] = dte;
     if (nfail == npt || (min_dt > 0.0 && dte < min_dt)) {
       ev.eroded[e] = 1; // removed from forces and step; its nodes keep their mass

@@ -108,6 +108,35 @@ TEST(ShellUnit, StretchedElementStepFollowsTheWarpModeAndStaysStable) {
   EXPECT_LT(vmax, 1e-2); // a growing mode reaches any bound within a few dozen steps
 }
 
+// The hourglass forces must do exactly the work its energy books (Q . qdot): the membrane rates
+// of a warped element hold the w gradient times the warp offsets, and their conjugate z forces
+// were missing, so a folded element's hourglass fed its nodes energy its internal energy paid
+// (-2 kJ on the 155 m/s half-ring). A free, strongly warped elastic element set moving at random:
+// its internal energy (what the forces did, less the hourglass's share) stays the stored energy
+// of an elastic material, never below zero.
+TEST(ShellUnit, WarpedElementHourglassDoesTheWorkItsEnergyBooks) {
+  ShellMesh mesh = structured_rectangle(0, 0, 0.01, 0.01, 1, 1);
+  const auto& q0 = mesh.quads[0];
+  mesh.z[static_cast<std::size_t>(q0[0])] = 0.004, mesh.z[static_cast<std::size_t>(q0[2])] = 0.004;
+  ShellSolver s(mesh, section(0.001, 3), steel(), {});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  test::NodeArrays na = test::nodes_of(s);
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    na.vx[n] = u(rng), na.vy[n] = u(rng), na.vz[n] = u(rng);
+    na.wx[n] = 200 * u(rng), na.wy[n] = 200 * u(rng), na.wz[n] = 200 * u(rng);
+  }
+  test::put_nodes(s, na);
+  double low = 0, high = 0;
+  for (int it = 0; it < 2000; ++it) {
+    s.step();
+    low = std::min(low, s.state().internal_energy()[0]);
+    high = std::max(high, s.state().internal_energy()[0]);
+  }
+  ASSERT_GT(high, 0.0);
+  EXPECT_GT(low, -1e-3 * high) << "internal energy " << low << " J, largest " << high << " J";
+}
+
 TEST(ShellUnit, LumpedMassAndInertia) {
   ShellMesh mesh = structured_rectangle(0, 0, 0.3, 0.2, 6, 4);
   const double h = 0.004;
