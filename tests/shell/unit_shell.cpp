@@ -41,6 +41,19 @@ ShellMesh curved_patch() {
   return m;
 }
 
+/// Random nodal velocities in (-1, 1) m/s and rotation rates in (-w, w) rad/s; returns the nodes.
+test::NodeArrays random_motion(ShellSolver& s, unsigned seed, double w) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  test::NodeArrays na = test::nodes_of(s);
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    na.vx[n] = u(rng), na.vy[n] = u(rng), na.vz[n] = u(rng);
+    na.wx[n] = w * u(rng), na.wy[n] = w * u(rng), na.wz[n] = w * u(rng);
+  }
+  test::put_nodes(s, na);
+  return na;
+}
+
 } // namespace
 
 TEST(ShellUnit, GaussLegendreIntegratesPolynomials) {
@@ -119,14 +132,7 @@ TEST(ShellUnit, WarpedElementHourglassDoesTheWorkItsEnergyBooks) {
   const auto& q0 = mesh.quads[0];
   mesh.z[static_cast<std::size_t>(q0[0])] = 0.004, mesh.z[static_cast<std::size_t>(q0[2])] = 0.004;
   ShellSolver s(mesh, section(0.001, 3), steel(), {});
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  test::NodeArrays na = test::nodes_of(s);
-  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-    na.vx[n] = u(rng), na.vy[n] = u(rng), na.vz[n] = u(rng);
-    na.wx[n] = 200 * u(rng), na.wy[n] = 200 * u(rng), na.wz[n] = 200 * u(rng);
-  }
-  test::put_nodes(s, na);
+  random_motion(s, 11, 200.0);
   double low = 0, high = 0;
   for (int it = 0; it < 2000; ++it) {
     s.step();
@@ -177,14 +183,7 @@ TEST(ShellUnit, FiniteRotationRotatesForces) {
   // state must give the rotated nodal forces.
   ShellMesh mesh = curved_patch();
   ShellSolver s(mesh, section(0.002, 3), steel(), {});
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  test::NodeArrays na = test::nodes_of(s);
-  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
-    na.vx[n] = u(rng), na.vy[n] = u(rng), na.vz[n] = u(rng);
-    na.wx[n] = 20 * u(rng), na.wy[n] = 20 * u(rng), na.wz[n] = 20 * u(rng);
-  }
-  test::put_nodes(s, na);
+  test::NodeArrays na = random_motion(s, 7, 20.0);
   s.compute_forces(1e-5);
   for (auto* v : {&na.vx, &na.vy, &na.vz, &na.wx, &na.wy, &na.wz}) v->assign(s.num_nodes(), 0.0);
   test::put_nodes(s, na);
