@@ -62,7 +62,7 @@ void BrickSet::rebuild() {
   list_.clear();
   runs_.clear();
   row_start_.assign(static_cast<std::size_t>(nb_[1]) * nb_[2] + 1, 0);
-  row_bricks_.assign(static_cast<std::size_t>(nb_[1]) * nb_[2], 0);
+  layer_work_.assign(static_cast<std::size_t>(nb_[2]), nb_[1]);
   zlo_ = nb_[2], zhi_ = 0;
   active_cells_ = 0;
   for (int bz = 0; bz < nb_[2]; ++bz)
@@ -73,7 +73,7 @@ void BrickSet::rebuild() {
         const std::size_t b = brick_index(bx, by, bz);
         if (!mask_[b]) continue;
         list_.push_back(b);
-        ++row_bricks_[r];
+        ++layer_work_[static_cast<std::size_t>(bz)];
         zlo_ = std::min(zlo_, bz), zhi_ = std::max(zhi_, bz + 1);
         long long cells = 1;
         for (int a = 0; a < 3; ++a) {

@@ -121,29 +121,26 @@ public:
     });
   }
   /// fn(k, by) for the (plane, brick row) pairs of planes [k0, k1), in order on one thread;
-  /// `parallel`: OpenMP over contiguous ranges of pairs holding equal numbers of active bricks.
-  /// A pancake's wide planes lie at one end of the active box and its narrow cylinder at the
-  /// other, so equal counts of pairs (schedule static) left one thread twice the other's work.
-  /// Only for loops where each pair writes its own indices: any split gives the same result.
+  /// `parallel`: whole planes per thread, cut as for_planes cuts them (each thread then touches
+  /// the same planes in every loop of the cycle, and they stay in its core's cache). Only for
+  /// loops where each pair writes its own indices: any split gives the same result.
   template <class Fn>
   void for_pairs(int k0, int k1, bool parallel, Fn&& fn) const {
-    // Whole planes per thread, cut as for_planes cuts them: each thread then touches the same
-    // planes in every loop of the cycle, and they stay in its core's cache.
     for_planes(k0, k1, parallel, [&](int k) {
       for (int by = 0; by < nb_[1]; ++by) fn(k, by);
     });
   }
   /// fn(k) for planes [k0, k1), in order on one thread; `parallel`: OpenMP over contiguous
-  /// ranges of planes holding equal numbers of active bricks. For loops whose sums go per plane
+  /// ranges of planes holding equal numbers of active bricks. A pancake's wide planes lie at one
+  /// end of the active box and its narrow cylinder at the other, so equal counts of planes
+  /// (schedule static) left one thread twice the other's work. For loops whose sums go per plane
   /// (plane_sums): each plane is one thread's whole, so the result is the same for any split.
   template <class Fn>
   void for_planes(int k0, int k1, bool parallel, Fn&& fn) const {
     split_parallel(
         std::max(k1 - k0, 0), parallel,
         [&](long long q) {
-          long long w = 0;
-          for (int by = 0; by < nb_[1]; ++by) w += row_work(k0 + q, by);
-          return w;
+          return layer_work_[static_cast<std::size_t>(owner(2, k0 + static_cast<int>(q)))];
         },
         [&](long long q) { fn(k0 + static_cast<int>(q)); });
   }
@@ -189,12 +186,6 @@ private:
       fn(j, runs[q].first * edge_, upper(0, ax, runs[q].second) + (closed(ax) ? 1 : 0));
   }
   void rebuild();
-  /// Work of one (plane, brick row) pair: its active bricks, plus one for the pair's own cost.
-  long long row_work(long long k, long long by) const {
-    const int bz = owner(2, static_cast<int>(k));
-    const std::size_t r = row(static_cast<int>(by), bz);
-    return 1 + row_bricks_[r];
-  }
   /// body(q) for q in [0, n): serially in order, or (`parallel`) each thread a contiguous range
   /// of near-equal total work(q). Thread t takes parts t, t + T, ... of omp_get_max_threads()
   /// parts, so a region given fewer threads still covers every part.
@@ -244,8 +235,10 @@ private:
   bool from_occupied_ = false;
   std::array<std::vector<std::size_t>, 3> at_; ///< per axis: cell index -> brick index offset
   std::vector<std::size_t> list_;
-  std::vector<int> row_start_;            ///< per brick row (by, bz): its runs in runs_
-  std::vector<long long> row_bricks_;     ///< per brick row: its active bricks
+  std::vector<int> row_start_; ///< per brick row (by, bz): its runs in runs_
+  /// Per brick layer bz: the work of one of its planes, its active bricks plus one per brick
+  /// row (the row's own cost), for the split of the threaded plane loops.
+  std::vector<long long> layer_work_;
   std::vector<std::pair<int, int>> runs_; ///< maximal runs [bx0, bx1) of active bricks
   /// Per brick row, its runs less those of the next row in y (close_y_) or in z (close_z_):
   /// where a closed walk takes the face on the far side.

@@ -128,7 +128,8 @@ double hourglass_update(const ElementConstants& c, ElemScratch& s, const Local& 
     qd[4] += s.g[i] * L.wl[i][1];
     bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
   }
-  const double cst[5] = {c.cm_fac * s.area * bb, c.cm_fac * s.area * bb, c.cw_fac * s.area * bb,
+  s.cw = c.cw_fac * s.area * bb;
+  const double cst[5] = {c.cm_fac * s.area * bb, c.cm_fac * s.area * bb, s.cw,
                          c.cb_fac * s.area * bb, c.cb_fac * s.area * bb};
   double de = 0.0;
   for (int k = 0; k < 5; ++k) {
@@ -137,27 +138,6 @@ double hourglass_update(const ElementConstants& c, ElemScratch& s, const Local& 
     Q[k] = qn;
   }
   return de;
-}
-
-/// Stable step of the out-of-plane hourglass mode (rank one: Q_w = C_w q, q = sum g_I (w_I -
-/// (y_I theta_x,I - x_I theta_y,I) / 2)): 2 / omega with omega^2 = C_w q^T M^-1 q over the
-/// element's nodal masses and inertias. Its rotation arms are the current in-plane coordinates,
-/// while the inertia is scaled from the initial area; an element stretched far beyond its size
-/// (a nearly failed strip hanging at a hole's rim, 13 times its area) then has this mode above
-/// the membrane estimate: measured on the 424 x 97 half-ring at 147.5 m/s, omega dt = 2.02 and
-/// the mode grew 1.45-fold a cycle. On an undistorted element it is 2.2 times the membrane step.
-double warp_mode_step(const ElementConstants& c, const ElementViews& ev, std::size_t e,
-                      const ElemScratch& s) {
-  double bb = 0.0, qm = 0.0;
-  const auto& q = ev.quads[e];
-  for (int i = 0; i < 4; ++i) {
-    bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
-    const auto n = static_cast<std::size_t>(q[i]);
-    const double arm2 = 0.25 * (s.xl[i] * s.xl[i] + s.yl[i] * s.yl[i]);
-    qm += s.g[i] * s.g[i] * (1.0 / ev.mass[n] + arm2 / ev.inertia[n]);
-  }
-  const double w2 = c.cw_fac * s.area * bb * qm;
-  return w2 > 0.0 ? 2.0 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
 }
 
 /// Pressure loads of element e at time t: its nodal forces (a quarter of the load each) and their
@@ -187,6 +167,25 @@ void element_pressure(const ElementViews& ev, std::size_t e, const ElemScratch& 
 }
 
 } // namespace
+
+/// Stable step of the out-of-plane hourglass mode (rank one: Q_w = C_w q, q = sum g_I (w_I -
+/// (y_I theta_x,I - x_I theta_y,I) / 2)): 2 / omega with omega^2 = C_w q^T M^-1 q over the
+/// element's nodal masses and inertias. Its rotation arms are the current in-plane coordinates,
+/// while the inertia is scaled from the initial area; an element stretched far beyond its size
+/// (a nearly failed strip hanging at a hole's rim, 13 times its area) then has this mode above
+/// the membrane estimate: measured on the 424 x 97 half-ring at 147.5 m/s, omega dt = 2.02 and
+/// the mode grew 1.45-fold a cycle. On an undistorted element it is 2.2 times the membrane step.
+double warp_mode_step(const ElementViews& ev, std::size_t e, const ElemScratch& s) {
+  double qm = 0.0;
+  const auto& q = ev.quads[e];
+  for (int i = 0; i < 4; ++i) {
+    const auto n = static_cast<std::size_t>(q[i]);
+    const double arm2 = 0.25 * (s.xl[i] * s.xl[i] + s.yl[i] * s.yl[i]);
+    qm += s.g[i] * s.g[i] * (1.0 / ev.mass[n] + arm2 / ev.inertia[n]);
+  }
+  const double w2 = s.cw * qm;
+  return w2 > 0.0 ? 2.0 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
+}
 
 /// Elastic orthotropic plane stress in material axes; erosion by effective strain.
 void elastic_points(const ElasticMaterial& m, std::size_t n, const double* e11, const double* e22,
@@ -371,7 +370,7 @@ void element_forces(const ElementConstants& c, const ElementViews& views, const 
 
     if (loads) element_pressure(ev, e, s, now, dt);
 
-    const double dte = std::min(s.area / (s.lmax * c.wave_speed), warp_mode_step(c, ev, e, s));
+    const double dte = std::min(s.area / (s.lmax * c.wave_speed), warp_mode_step(ev, e, s));
     ev.dte[e] = dte;
     if (nfail == npt || (min_dt > 0.0 && dte < min_dt)) {
       ev.eroded[e] = 1; // removed from forces and step; its nodes keep their mass

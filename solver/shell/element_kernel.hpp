@@ -26,6 +26,7 @@ struct ElemScratch {
   double v[4][6];            // nodal velocities (translations, rotations), global
   double dehg;               // hourglass energy increment, J
   double hz;                 // sum g_I z_I: the warp offsets' hourglass moment (membrane rates)
+  double cw;                 // C_w of the out-of-plane hourglass mode (its stiffness), N/m
 };
 
 /// Per-point arrays of one chunk (chunk x points each): material-axis strains in, stresses out,
@@ -69,6 +70,10 @@ void element_strains(const ElementConstants& c, const ElementViews& ev, const in
 void element_forces(const ElementConstants& c, const ElementViews& ev, const int* elems,
                     std::size_t n, double dt, const ElemScratch* es, const ChunkPoints& pts,
                     double& dtmin, int& eroded);
+
+/// Stable step of element e's out-of-plane hourglass mode, from its scratch after pass 1
+/// (s.cw, s.g, s.xl, s.yl) and its nodal masses and inertias (element_kernel.cpp).
+double warp_mode_step(const ElementViews& ev, std::size_t e, const ElemScratch& s);
 
 /// Elastic orthotropic plane stress in material axes; erosion by effective strain.
 void elastic_points(const ElasticMaterial& m, std::size_t n, const double* e11, const double* e22,

@@ -113,7 +113,8 @@ double hourglass_update(const ElementConstants& c, ElemScratch& s, const Local& 
     qd[4] += s.g[i] * L.wl[i][1];
     bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
   }
-  const double cst[5] = {c.cm_fac * s.area * bb, c.cm_fac * s.area * bb, c.cw_fac * s.area * bb,
+  s.cw = c.cw_fac * s.area * bb;
+  const double cst[5] = {c.cm_fac * s.area * bb, c.cm_fac * s.area * bb, s.cw,
                          c.cb_fac * s.area * bb, c.cb_fac * s.area * bb};
   double de = 0.0;
   for (int k = 0; k < 5; ++k) {
@@ -348,16 +349,8 @@ void element_forces(const ElementConstants& c, const ElementViews& views, std::s
 
     if (loads) element_pressure(ev, e, s, t, dt);
 
-    double bb = 0.0, qm = 0.0; // the out-of-plane hourglass mode's step (warp_mode_step)
-    for (int i = 0; i < 4; ++i) {
-      bb += s.b1[i] * s.b1[i] + s.b2[i] * s.b2[i];
-      const auto n = static_cast<std::size_t>(ev.quads[e][i]);
-      qm += s.g[i] * s.g[i] *
-            (1.0 / ev.mass[n] + 0.25 * (s.xl[i] * s.xl[i] + s.yl[i] * s.yl[i]) / ev.inertia[n]);
-    }
-    const double w2 = c.cw_fac * s.area * bb * qm;
-    const double dte =
-        std::min(s.area / (s.lmax * c.wave_speed), w2 > 0.0 ? 2.0 / std::sqrt(w2) : 1e300);
+    // The warp-mode step is the solver's own (physics, not the packing this reference checks).
+    const double dte = std::min(s.area / (s.lmax * c.wave_speed), warp_mode_step(ev, e, s));
     ev.dte[e] = dte;
     if (nfail == npt || (min_dt > 0.0 && dte < min_dt)) {
       ev.eroded[e] = 1; // removed from forces and step; its nodes keep their mass
